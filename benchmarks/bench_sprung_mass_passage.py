@@ -78,6 +78,75 @@ def opensees_run(n_elements, dt):
     return out, (out["time"], out["midspan_displacement"], out["body_acceleration"])
 
 
+def floor_loop():
+    """The floor: a plain numba loop of the same average-acceleration Newmark update for this
+    case alone (sine modes, a massless rigid wheel under a sprung mass, no damping). With
+    w = [φ(x); −1] the effective matrix is D + βh²k w wᵀ (D diagonal), solved by
+    Sherman–Morrison in O(n) per step. Returns (seconds per passage, t, midspan w, body a)."""
+    import numba
+
+    n, span, v = 10, CASE["span"], CASE["speed"]
+    j = np.arange(1, n + 1)
+    omega = (j * np.pi / span) ** 2 * np.sqrt(CASE["bending_stiffness"] / CASE["mass_per_length"])
+    amplitude = np.sqrt(2 / (CASE["mass_per_length"] * span))
+    mass, k, h = CASE["body_mass"], CASE["stiffness"], CROSSING / STEPS
+    weight = mass * 9.80665
+
+    @numba.njit(cache=False)
+    def run(steps):
+        q, qd, qdd = np.zeros(n), np.zeros(n), np.zeros(n)
+        z = zd = 0.0  # body displacement from its static position on the undeflected rail
+        zdd = 0.0
+        beta, gamma = 0.25, 0.5
+        d = np.empty(n + 1)
+        for i in range(n):
+            d[i] = 1.0 + beta * h * h * omega[i] ** 2
+        d[n] = mass
+        midspan, body = np.zeros(steps + 1), np.zeros(steps + 1)
+        phi, w_mid = np.empty(n), np.empty(n)
+        for i in range(n):
+            w_mid[i] = amplitude * np.sin((i + 1) * np.pi / 2)
+        b, dw = np.empty(n + 1), np.empty(n + 1)
+        for s in range(1, steps + 1):
+            x = v * s * h
+            for i in range(n):
+                phi[i] = amplitude * np.sin((i + 1) * np.pi * x / span) if x <= span else 0.0
+            # predictor, then K·(predicted displacements) through w: K = diag(ω², 0) + k w wᵀ
+            wd = -(z + h * zd + (0.5 - beta) * h * h * zdd)
+            for i in range(n):
+                qp = q[i] + h * qd[i] + (0.5 - beta) * h * h * qdd[i]
+                wd += phi[i] * qp
+                b[i] = -omega[i] ** 2 * qp - phi[i] * weight
+            for i in range(n):
+                b[i] -= k * phi[i] * wd
+            b[n] = k * wd
+            wb = ww = 0.0
+            for i in range(n + 1):
+                wi = phi[i] if i < n else -1.0
+                dw[i] = wi / d[i]
+                wb += wi * b[i] / d[i]
+                ww += wi * dw[i]
+            f = beta * h * h * k * wb / (1.0 + beta * h * h * k * ww)
+            for i in range(n):
+                a = b[i] / d[i] - f * dw[i]
+                q[i] += h * qd[i] + h * h * ((0.5 - beta) * qdd[i] + beta * a)
+                qd[i] += h * ((1 - gamma) * qdd[i] + gamma * a)
+                qdd[i] = a
+            a = b[n] / d[n] - f * dw[n]
+            z += h * zd + h * h * ((0.5 - beta) * zdd + beta * a)
+            zd += h * ((1 - gamma) * zdd + gamma * a)
+            zdd = a
+            total = 0.0
+            for i in range(n):
+                total += w_mid[i] * q[i]
+            midspan[s], body[s] = total, zdd
+        return midspan, body
+
+    run(10)
+    seconds, (midspan, body) = best_of(lambda: run(STEPS))
+    return seconds, np.arange(STEPS + 1) * h, midspan, body
+
+
 def show(name, seconds, err):
     print(
         f"{name:<38} {seconds * 1e3:9.2f} ms   peak w {err['peak_w']:.1e}  peak a "
@@ -95,6 +164,8 @@ def main():
     loop_s, _ = best_of(lambda: list(rv.integrate(system).blocks()))
     label = "railvib time stepping only"
     print(f"{label:<38} {loop_s * 1e3:9.2f} ms   (same run, no assembly/Dataset)")
+    floor_s, *floor = floor_loop()
+    show("plain numba loop, same update (floor)", floor_s, errors(*floor, reference))
 
     def good_enough(err):
         return err["hist_w"] <= ours_err["hist_w"] and err["hist_a"] <= ours_err["hist_a"]
@@ -113,6 +184,8 @@ def main():
     same_steps = results[("opensees", 10, CROSSING / STEPS)][0]
     print(f"same 2000 steps: OpenSeesPy loop / railvib simulate = {same_steps / ours_s:.1f}x")
     print(f"same 2000 steps: OpenSeesPy loop / railvib time stepping = {same_steps / loop_s:.1f}x")
+    print(f"same 2000 steps: railvib time stepping / numba floor = {loop_s / floor_s:.1f}x, "
+          f"railvib simulate / numba floor = {ours_s / floor_s:.1f}x")  # fmt: skip
     for family in ("opensees", "solve_ivp"):
         fits = [(s, k) for k, (s, e) in results.items() if k[0] == family and good_enough(e)]
         if fits:

@@ -7,6 +7,8 @@ integrator): one source, two executions. Their inputs and outputs are the named 
 * :func:`coupled_residual` -- R(y, ẏ, ÿ, t), see :mod:`railvib.assembly.system`;
 * :func:`effective_solve` -- S d = b by elimination + Woodbury, see
   :mod:`railvib.solvers.effective_operator`;
+* :func:`wheel_shapes` -- the mode shapes at the wheels in the step loop (sines, Hermite
+  elements);
 * :func:`advance_block` -- HHT-α / Newmark steps over a block, see :mod:`railvib.solvers.newmark`.
 
 numba's on-disk cache is keyed on the file of the compiled function only; :func:`_compiled`
@@ -21,17 +23,19 @@ from functools import cache
 import numpy as np
 
 from ._jit import jitable
+from .contracts import SINE, TABULATED, step_scratch
 from .laws.dispatch import law_force, law_update, tangential_force
 
 MAX_CONTACT_ITERATIONS = 50
 
 
 @jitable
-def coupled_residual(y, yd, ydd, k, inputs, rc, work, out):
+def coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, out):
     """Write into ``out`` the reduced residual R and into ``work`` the full vehicle motion, the
     contact forces N (compression positive) and the force elements' deflections and forces.
 
-    Step ``k`` of the ``inputs`` (:class:`~railvib.contracts.StepInputs`) is used; ``rc`` is the
+    Step ``k`` of the ``inputs`` (:class:`~railvib.contracts.StepInputs`) is used, with the mode
+    shapes at the wheels ``shapes`` (3, W, n) of that step; ``rc`` is the
     :class:`~railvib.contracts.ResidualConstants`. A rigid wheel's DOF follows the rail (its
     contact force is what its equation of motion needs); a contact-law wheel is a link to the
     rail under it with gap δ = z_w − z_rail − r and N = −F(δ, δ̇); a force element is a link
@@ -46,7 +50,7 @@ def coupled_residual(y, yd, ydd, k, inputs, rc, work, out):
     vehicle equations. Written as loops: the arrays are small and this runs compiled once per
     step.
     """
-    shapes, profile = inputs.shapes, inputs.profile
+    profile = inputs.profile
     n, v = rc.n_modes, rc.speed
     u, ud, udd, force = work.u, work.ud, work.udd, work.contact_force
     u[:], ud[:], udd[:] = 0.0, 0.0, 0.0
@@ -56,12 +60,12 @@ def coupled_residual(y, yd, ydd, k, inputs, rc, work, out):
         w, d = rc.rigid_wheel[i], rc.rigid_dof[i]
         z = zd = zdd = 0.0
         for j in range(n):
-            z += shapes[k, 0, w, j] * y[j]
-            zd += shapes[k, 0, w, j] * yd[j] + v * shapes[k, 1, w, j] * y[j]
+            z += shapes[0, w, j] * y[j]
+            zd += shapes[0, w, j] * yd[j] + v * shapes[1, w, j] * y[j]
             zdd += (
-                shapes[k, 0, w, j] * ydd[j]
-                + 2 * v * shapes[k, 1, w, j] * yd[j]
-                + v * v * shapes[k, 2, w, j] * y[j]
+                shapes[0, w, j] * ydd[j]
+                + 2 * v * shapes[1, w, j] * yd[j]
+                + v * v * shapes[2, w, j] * y[j]
             )
         u[d], ud[d], udd[d] = (
             z + profile[k, 0, w],
@@ -89,8 +93,8 @@ def coupled_residual(y, yd, ydd, k, inputs, rc, work, out):
         w, d = rc.contact_wheel[i], rc.contact_dof[i]
         gap, rate = u[d] - profile[k, 0, w], ud[d] - v * profile[k, 1, w]
         for j in range(n):
-            gap -= shapes[k, 0, w, j] * y[j]
-            rate -= shapes[k, 0, w, j] * yd[j] + v * shapes[k, 1, w, j] * y[j]
+            gap -= shapes[0, w, j] * y[j]
+            rate -= shapes[0, w, j] * yd[j] + v * shapes[1, w, j] * y[j]
         work.contact_gap[w], work.contact_rate[w] = gap, rate
         force[w] = -law_force(rc.contact_law[i], rc.contact_parameters, i, gap, rate)
     if rc.rail_wheel.size:  # (a call passes the contracts by value: skip it when empty)
@@ -99,7 +103,7 @@ def coupled_residual(y, yd, ydd, k, inputs, rc, work, out):
     for j in range(n):
         total = ydd[j] + rc.bridge_damping[j] * yd[j] + rc.bridge_stiffness[j] * y[j]
         for w in range(force.size):
-            total += shapes[k, 0, w, j] * force[w]
+            total += shapes[0, w, j] * force[w]
         if rc.lateral_modes:
             for c in range(rc.rail_wheel.size):
                 total += lateral[k, 0, rc.rail_wheel[c], j] * work.rail_force[c, 1]
@@ -174,50 +178,59 @@ def _rail_links(y, yd, u, ud, k, inputs, rc, work):
 
 
 @jitable(inline="always")
-def effective_solve(b, k, shapes, sc, out):
+def effective_solve(b, shapes, sc, scratch, out):
     """Write into ``out`` the d with S d = b, by the elimination and Woodbury identity of
     :mod:`railvib.solvers.effective_operator` (``sc``: :class:`~railvib.contracts.
-    SolveConstants`). Wheels off the deck (zero shape rows) drop out of the r×r system, so its
-    size is the number of coupled wheels on the deck."""
+    SolveConstants`; ``shapes``: (3, W, n) at the wheels; ``scratch``: a
+    :class:`~railvib.contracts.StepScratch`). Wheels off the deck (zero shape rows) drop
+    out of the r×r system, so its size is the number of coupled wheels on the deck."""
     n, speed, coupled, diagonal = sc.n_modes, sc.speed, sc.coupled, sc.diagonal
     m, r = b.size - n, coupled.size
-    on = np.empty(r, dtype=np.int64)  # positions (in ``coupled``) of the wheels on the deck
+    on = scratch.on  # positions (in ``coupled``) of the wheels on the deck
     n_on = 0
     for i in range(r):
         w = coupled[i]
         for j in range(n):
-            if shapes[k, 0, w, j] != 0.0 or shapes[k, 1, w, j] != 0.0 or shapes[k, 2, w, j] != 0.0:
+            if shapes[0, w, j] != 0.0 or shapes[1, w, j] != 0.0 or shapes[2, w, j] != 0.0:
                 on[n_on] = i
                 n_on += 1
                 break
-    g = np.zeros(r)  # (H S_ff⁻¹) b_f
+    g = scratch.g  # (H S_ff⁻¹) b_f
     for i in range(r):
+        g[i] = 0.0
         for a in range(sc.coupling_start[i], sc.coupling_start[i + 1]):
             g[i] += sc.coupling_value[a] * b[n + sc.coupling_column[a]]
-    d_inv_c = np.empty(n)  # D⁻¹ (b_q − Φ_Wᵀ g)
+    d_inv_c = scratch.c  # D⁻¹ (b_q − Φ_Wᵀ g)
     for j in range(n):
         total = b[j]
         for a in range(n_on):
-            total -= shapes[k, 0, coupled[on[a]], j] * g[on[a]]
+            total -= shapes[0, coupled[on[a]], j] * g[on[a]]
         d_inv_c[j] = total / diagonal[j]
-    vt = np.zeros((n_on, n))  # Vᵀ = Z Ξ, on-deck rows
+    vt = scratch.v[:n_on]  # Vᵀ = Z Ξ, on-deck rows
+    vt[:, :] = 0.0
     for a in range(n_on):
         for c in range(n_on):
             w = coupled[on[c]]
             z0, z1, z2 = sc.z[on[a], on[c]], sc.z[on[a], r + on[c]], sc.z[on[a], 2 * r + on[c]]
+            if z0 == 0.0 and z1 == 0.0 and z2 == 0.0:
+                continue  # wheels of different vehicles: exact zeros
             for j in range(n):
                 vt[a, j] += (
-                    z0 * shapes[k, 0, w, j]
-                    + z1 * speed * shapes[k, 1, w, j]
-                    + z2 * speed**2 * shapes[k, 2, w, j]
+                    z0 * shapes[0, w, j]
+                    + z1 * speed * shapes[1, w, j]
+                    + z2 * speed**2 * shapes[2, w, j]
                 )
-    small = np.eye(n_on)  # I + Vᵀ D⁻¹ U
-    rhs = np.zeros(n_on)
+    small = scratch.small[:n_on, :n_on]  # I + Vᵀ D⁻¹ U
+    rhs = scratch.rhs[:n_on]
+    for a in range(n_on):
+        rhs[a] = 0.0
+        for c in range(n_on):
+            small[a, c] = 1.0 if a == c else 0.0
     for a in range(n_on):
         for j in range(n):
             rhs[a] += vt[a, j] * d_inv_c[j]
             for c in range(n_on):
-                small[a, c] += vt[a, j] * shapes[k, 0, coupled[on[c]], j] / diagonal[j]
+                small[a, c] += vt[a, j] * shapes[0, coupled[on[c]], j] / diagonal[j]
     if not (np.all(np.isfinite(small)) and np.all(np.isfinite(rhs))):
         out[:] = np.nan  # reported by the integrator as a NumericalError
         return
@@ -228,45 +241,94 @@ def effective_solve(b, k, shapes, sc, out):
     for j in range(n):
         total = d_inv_c[j]
         for c in range(n_on):
-            total -= shapes[k, 0, coupled[on[c]], j] / diagonal[j] * x[c]
+            total -= shapes[0, coupled[on[c]], j] / diagonal[j] * x[c]
         out[j] = total
     for i in range(m):  # u = S_ff⁻¹ b_f − (S_ff⁻¹ P) Ξ q, over the non-zero entries
         total = 0.0
         for a in range(sc.inverse_start[i], sc.inverse_start[i + 1]):
             total += sc.inverse_value[a] * b[n + sc.inverse_column[a]]
         out[n + i] = total
-    for c in range(n_on):  # (wheel by wheel; each row's terms in the same order)
+    for c in range(n_on):  # wheel by wheel: Ξ q at the wheel (φ, vφ', v²φ'' · q), then rows
         w, col = coupled[on[c]], on[c]
+        at0 = at1 = at2 = 0.0
+        for j in range(n):
+            at0 += shapes[0, w, j] * out[j]
+            at1 += shapes[1, w, j] * out[j]
+            at2 += shapes[2, w, j] * out[j]
         for a in range(sc.response_start[col], sc.response_start[col + 1]):
             i = sc.response_row[a]
-            total = out[n + i]
+            out[n + i] -= (sc.s_ff_inv_p[i, col] * at0 + sc.s_ff_inv_p[i, r + col] * speed * at1
+                           + sc.s_ff_inv_p[i, 2 * r + col] * speed**2 * at2)  # fmt: skip
+
+
+@jitable(inline="always")
+def wheel_shapes(t, v, ws, out):
+    """Write into ``out`` (3, W, n) φ, φ', φ'' of the modes at the wheels x_w = v t − d_w from
+    the closed form or nodal values of ``ws`` (:class:`~railvib.contracts.WheelShapes`, kind
+    SINE or NODAL); rows of wheels off ``ws.extent`` are zero."""
+    n = out.shape[2]
+    out[:, :, :] = 0.0
+    for w in range(ws.wheel_distance.size):
+        x = v * t - ws.wheel_distance[w]
+        if x < ws.extent[0] or x > ws.extent[1]:
+            continue
+        if ws.kind == SINE:
             for j in range(n):
-                total -= out[j] * (
-                    sc.s_ff_inv_p[i, col] * shapes[k, 0, w, j]
-                    + sc.s_ff_inv_p[i, r + col] * speed * shapes[k, 1, w, j]
-                    + sc.s_ff_inv_p[i, 2 * r + col] * speed**2 * shapes[k, 2, w, j]
-                )
-            out[n + i] = total
+                k = ws.wave_numbers[j]
+                kx, a = k * x, ws.amplitude[w, j]
+                phi = a * np.sin(kx)
+                out[0, w, j], out[1, w, j], out[2, w, j] = phi, a * k * np.cos(kx), -(k * k) * phi
+            continue
+        nodes = ws.nodes
+        e = min(max(np.searchsorted(nodes, x, side="right") - 1, 0), nodes.size - 2)
+        h = nodes[e + 1] - nodes[e]
+        xi = min(max((x - nodes[e]) / h, 0.0), 1.0)
+        x2, x3 = xi * xi, xi * xi * xi
+        basis = ((1 - 3 * x2 + 2 * x3, h * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, h * (x3 - x2)),
+                 ((6 * x2 - 6 * xi) / h, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / h,
+                  3 * x2 - 2 * xi),
+                 ((12 * xi - 6) / h**2, (6 * xi - 4) / h, (6 - 12 * xi) / h**2,
+                  (6 * xi - 2) / h))  # fmt: skip
+        for line in range(ws.values.shape[0]):
+            c = ws.wheel_weight[w, line]
+            if c == 0.0:
+                continue
+            for a in range(4):
+                row = ws.element_dofs[line, e, a]
+                for d in range(3):
+                    f = c * basis[d][a]
+                    for j in range(n):
+                        out[d, w, j] += f * ws.values[line, row, j]
+
+
+@jitable(inline="always")
+def _step_shapes(k, inputs, v, ws, out):
+    """φ, φ', φ'' (3, W, n) at the wheels at step k: tabulated in ``inputs`` or evaluated
+    into ``out``."""
+    if ws.kind == TABULATED:
+        return inputs.shapes[k]
+    wheel_shapes(inputs.time[k], v, ws, out)
+    return out
 
 
 @jitable
-def _law_iterations(state, res, rhs, a, zero, k, inputs, h, alpha, beta, gamma, tolerance,
-                    rc, sc, work):  # fmt: skip
+def _law_iterations(state, res, rhs, a, zero, shapes, k, inputs, h, alpha, beta, gamma,
+                    tolerance, rc, sc, work, scratch):  # fmt: skip
     """Modified Newton on g(a) = R(y, ẏ, a) + α(R_int(y, ẏ) − R_int,n) with the operator S of
     the laws' reference tangents; True when |g| ≤ tolerance. Updates y, ẏ, ÿ."""
     y, yd, ydd = state.y, state.yd, state.ydd
     size = y.size
     for _ in range(MAX_CONTACT_ITERATIONS):
-        coupled_residual(y, yd, ydd, k, inputs, rc, work, res)
+        coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, res)
         if alpha != 0.0:
-            coupled_residual(y, yd, zero, k, inputs, rc, work, rhs)
+            coupled_residual(y, yd, zero, shapes, k, inputs, rc, work, rhs)
             for i in range(size):
                 res[i] += alpha * (rhs[i] - state.r_int[i])
         if np.max(np.abs(res)) <= tolerance:
             return True
         for i in range(size):
             rhs[i] = -res[i]
-        effective_solve(rhs, k, inputs.shapes, sc, a)
+        effective_solve(rhs, shapes, sc, scratch, a)
         for i in range(size):
             y[i] += beta * h * h * a[i]
             yd[i] += gamma * h * a[i]
@@ -274,13 +336,41 @@ def _law_iterations(state, res, rhs, a, zero, k, inputs, h, alpha, beta, gamma, 
     return False
 
 
-def advance_block(state, inputs, h, alpha, rc, sc, work, outputs):
-    """Advance K = len(inputs.shapes) steps from ``state`` (updated in place); write step k
-    into ``outputs[...][k]``.
+@jitable(inline="always")
+def _fold_maxima(y, ydd, shapes, work, maxima, q_static):
+    """Fold the accepted step into ``maxima`` (:class:`~railvib.contracts.RunMaxima`);
+    ``q_static``: (n,) scratch."""
+    n = maxima.station_shapes.shape[1]
+    for j in range(n):
+        total = 0.0
+        for wheel in range(maxima.static_modal.shape[0]):
+            total += shapes[0, wheel, j] * maxima.static_modal[wheel, j]
+        q_static[j] = total
+    for i in range(maxima.station_shapes.shape[0]):
+        w = w_static = acc = 0.0
+        for j in range(n):
+            w += y[j] * maxima.station_shapes[i, j]
+            w_static += q_static[j] * maxima.station_shapes[i, j]
+            acc += ydd[j] * maxima.acceleration_shapes[i, j]
+        maxima.deflection[i] = max(maxima.deflection[i], -w)
+        maxima.static[i] = max(maxima.static[i], -w_static)
+        maxima.acceleration[i] = max(maxima.acceleration[i], abs(acc))
+    for d in range(maxima.vehicle_acceleration.size):
+        maxima.vehicle_acceleration[d] = max(maxima.vehicle_acceleration[d], abs(work.udd[d]))
+    for w in range(maxima.min_contact_force.size):
+        maxima.min_contact_force[w] = min(maxima.min_contact_force[w], work.contact_force[w])
+        maxima.max_contact_force[w] = max(maxima.max_contact_force[w], work.contact_force[w])
 
-    ``inputs`` hold the wheel points at the end of each step; the laws' states in
-    ``work.law_state`` are committed at the end of each step. Returns −1 when all steps are
-    done, the index k of the first step with a non-finite acceleration (left in
+
+def advance_block(state, inputs, h, alpha, rc, sc, ws, work, outputs, maxima):
+    """Advance K = len(inputs.time) steps from ``state`` (updated in place); write step k into
+    ``outputs[...][k]`` (none when ``outputs`` have no rows) and fold it into ``maxima``
+    (:class:`~railvib.contracts.RunMaxima`; none when empty).
+
+    ``inputs`` hold the wheel points at the end of each step, the mode shapes there coming from
+    ``ws`` (:class:`~railvib.contracts.WheelShapes`); the laws' states in ``work.law_state``
+    are committed at the end of each step. Returns −1 when all steps are done, the index k of
+    the first step with a non-finite acceleration (left in ``work.udd`` and, when recording,
     ``outputs.acceleration[k]``), or −2 − k when the law iterations of step k did not converge.
     """
     beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
@@ -292,18 +382,22 @@ def advance_block(state, inputs, h, alpha, rc, sc, work, outputs):
     y, yd, ydd, r_int = state.y, state.yd, state.ydd, state.r_int
     size = y.size
     zero, res, rhs, a = np.zeros(size), np.empty(size), np.empty(size), np.empty(size)
-    y_pred, yd_pred = np.empty(size), np.empty(size)
-    for k in range(inputs.shapes.shape[0]):
+    y_pred, yd_pred, q_static = np.empty(size), np.empty(size), np.empty(rc.n_modes)
+    recording = outputs.displacement.shape[0] > 0
+    scratch = step_scratch(rc.wheel_load.size, rc.n_modes)
+    for k in range(inputs.time.size):
+        shapes = _step_shapes(k, inputs, rc.speed, ws, scratch.shapes)
         for i in range(size):
             y_pred[i] = y[i] + h * yd[i] + h * h * (0.5 - beta) * ydd[i]
             yd_pred[i] = yd[i] + h * (1 - gamma) * ydd[i]
-        coupled_residual(y_pred, yd_pred, zero, k, inputs, rc, work, res)
+        coupled_residual(y_pred, yd_pred, zero, shapes, k, inputs, rc, work, res)
         for i in range(size):
             rhs[i] = alpha * r_int[i] - (1 + alpha) * res[i]
-        effective_solve(rhs, k, inputs.shapes, sc, a)
+        effective_solve(rhs, shapes, sc, scratch, a)
         for i in range(size):
             if not np.isfinite(a[i]):
-                outputs.acceleration[k] = a
+                if recording:
+                    outputs.acceleration[k] = a
                 return k
             y[i] = y_pred[i] + beta * h * h * a[i]
             yd[i] = yd_pred[i] + gamma * h * a[i]
@@ -311,23 +405,27 @@ def advance_block(state, inputs, h, alpha, rc, sc, work, outputs):
         # nonlinear laws: modified Newton with the operator of their reference tangents;
         # linear models are exact after one solve.
         if rc.nonlinear and not _law_iterations(
-            state, res, rhs, a, zero, k, inputs, h, alpha, beta, gamma, tolerance, rc, sc, work
-        ):
+            state, res, rhs, a, zero, shapes, k, inputs, h, alpha, beta, gamma, tolerance, rc,
+            sc, work, scratch,
+        ):  # fmt: skip
             return -2 - k
-        coupled_residual(y, yd, ydd, k, inputs, rc, work, res)
-        outputs.displacement[k], outputs.velocity[k], outputs.acceleration[k] = y, yd, ydd
-        outputs.vehicle_displacement[k] = work.u
-        outputs.vehicle_velocity[k] = work.ud
-        outputs.vehicle_acceleration[k] = work.udd
-        outputs.contact_force[k] = work.contact_force
-        outputs.element_force[k] = work.element_force
-        outputs.element_deflection[k] = work.element_deflection
-        outputs.rail_force[k] = work.rail_force
-        outputs.rail_creepage[k] = work.rail_creepage
-        outputs.rail_shift[k] = work.rail_shift
-        outputs.flange_force[k] = work.flange_force
+        coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, res)
+        if recording:
+            outputs.displacement[k], outputs.velocity[k], outputs.acceleration[k] = y, yd, ydd
+            outputs.vehicle_displacement[k] = work.u
+            outputs.vehicle_velocity[k] = work.ud
+            outputs.vehicle_acceleration[k] = work.udd
+            outputs.contact_force[k] = work.contact_force
+            outputs.element_force[k] = work.element_force
+            outputs.element_deflection[k] = work.element_deflection
+            outputs.rail_force[k] = work.rail_force
+            outputs.rail_creepage[k] = work.rail_creepage
+            outputs.rail_shift[k] = work.rail_shift
+            outputs.flange_force[k] = work.flange_force
+        if maxima.station_shapes.shape[0] or maxima.min_contact_force.size:
+            _fold_maxima(y, ydd, shapes, work, maxima, q_static)
         if alpha != 0.0:
-            coupled_residual(y, yd, zero, k, inputs, rc, work, r_int)
+            coupled_residual(y, yd, zero, shapes, k, inputs, rc, work, r_int)
         work.law_state[:, :] = work.law_trial  # the step is accepted: commit the law states
     return -1
 
@@ -377,7 +475,7 @@ def cache_is_cold(function=None) -> bool:
     return next(folder.rglob(f"_kernels.{name}-*.nbi"), None) is None
 
 
-def _compiled(function):
+def _compiled(function, **options):
     """``function`` compiled by numba, its cache in :func:`_cache_folder`, keyed on the kernel
     sources. numba reads the folder when the function is decorated, so the setting is restored
     at once. A cold cache is announced at INFO on the ``railvib`` logger (the compile itself
@@ -396,10 +494,10 @@ def _compiled(function):
         )
     folder = _cache_folder()
     if folder is None:
-        return numba.njit(cache=True, error_model="numpy")(function)
+        return numba.njit(cache=True, error_model="numpy", **options)(function)
     previous, numba.config.CACHE_DIR = numba.config.CACHE_DIR, str(folder)
     try:
-        return numba.njit(cache=True, error_model="numpy")(function)
+        return numba.njit(cache=True, error_model="numpy", **options)(function)
     finally:
         numba.config.CACHE_DIR = previous
 
@@ -418,5 +516,6 @@ def compiled_solve():
 
 @cache
 def compiled_advance_block():
-    """``advance_block`` compiled (on first use; cached on disk)."""
-    return _compiled(advance_block)
+    """``advance_block`` compiled (on first use; cached on disk), without the GIL: runs of
+    independent speeds may step on threads side by side."""
+    return _compiled(advance_block, nogil=True)

@@ -103,9 +103,11 @@ def sweep(
     ] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("railvib_sweep"),
     executor: Annotated[
-        str, typer.Option(help="serial or process (non-batchable cases).")
+        str, typer.Option(help="serial, threads (batched coupled speeds side by side) or "
+                          "process (cases or non-batchable speeds).")
     ] = "serial",
-    workers: Annotated[int | None, typer.Option(help="Processes for --executor process.")] = None,
+    workers: Annotated[int | None, typer.Option(help="Threads or processes (default: the CPU "
+                                                     "count).")] = None,
     track: Annotated[
         str, typer.Option(help="ballasted or direct_fastening (EN 1990 A2).")
     ] = "ballasted",

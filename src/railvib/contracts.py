@@ -16,6 +16,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ._jit import jitable
+
 
 class ResidualConstants(NamedTuple):
     """Constants of the residual R(y, ẏ, ÿ, t) (``railvib._kernels.coupled_residual``)."""
@@ -81,13 +83,60 @@ class SolveConstants(NamedTuple):
 class StepInputs(NamedTuple):
     """Time-varying inputs over a block of steps: where the wheels are."""
 
-    shapes: np.ndarray  # (K, 3, W, n) φ, φ', φ'' at the wheels
+    time: np.ndarray  # (K,) t_k: the wheels are at x_w = v t_k − d_w
+    shapes: np.ndarray  # (K, 3, W, n) φ, φ', φ'' at the wheels, or (K, 3, 0, 0) when the
+    # kernel evaluates them from the run's WheelShapes
     profile: np.ndarray  # (K, 3, W) r, r', r'' of the rail under the wheels
     modal_load: np.ndarray  # (K, n) prescribed generalised forces
     lateral_shapes: np.ndarray  # (K, 3, W, n) lateral mode shapes at the wheels, or (K, 3, 0, 0)
     lateral_profile: np.ndarray  # (K, 3, W) lateral rail position y, y', y'' under the wheels
     track_curvature: np.ndarray  # (K, W) curvature of the track axis at the wheels (1/m)
     vehicle_load: np.ndarray  # (K, n_v) prescribed vehicle loads (curves: inertia, cant, chords)
+
+
+TABULATED, SINE, NODAL = 0, 1, 2
+"""How the step loop gets the mode shapes at the wheels (:attr:`WheelShapes.kind`)."""
+
+
+class WheelShapes(NamedTuple):
+    """The deck's mode shapes φ_j, φ_j', φ_j'' at the wheels x_w = v t − d_w, evaluated in the
+    step loop (``railvib._kernels.wheel_shapes``); zero off ``extent``.
+
+    * TABULATED: read from ``StepInputs.shapes`` (decks whose shapes are only callables);
+    * SINE: φ_j = A_wj sin(k_j x), φ_j' = A_wj k_j cos(k_j x), φ_j'' = −k_j² φ_j;
+    * NODAL: cubic Hermite elements on ``nodes``, φ_j = Σ_l c_wl Σ_a N_a(ξ) V[l, e_la, j] over
+      the lines l (the rails of a track, or a beam's bending and c_w = y_w times its torsion),
+      N_a the Hermite functions of ``railvib.track.rail.hermite`` on the element holding x.
+    """
+
+    kind: int
+    wheel_distance: np.ndarray  # (W,) d_w
+    extent: np.ndarray  # (2,) first and last x (m) where the shapes may be non-zero
+    wave_numbers: np.ndarray  # (n,) k_j (SINE)
+    amplitude: np.ndarray  # (W, n) A_wj at each wheel's lateral position (SINE)
+    nodes: np.ndarray  # (N,) ascending node positions (NODAL)
+    element_dofs: np.ndarray  # (lines, N − 1, 4) rows of ``values`` of (w_i, θ_i, w_j, θ_j)
+    values: np.ndarray  # (lines, n_dofs, n) V: the modes at each line's DOFs
+    wheel_weight: np.ndarray  # (W, lines) c_wl
+
+
+class RunMaxima(NamedTuple):
+    """Summary maxima folded in after every step (a sweep's batched runs; empty arrays: none).
+
+    Deck deflection w = s_i·q at the stations, static deflection s_i·q_s with q_s,j =
+    Σ_w φ_j(x_w) ``static_modal[w, j]`` (the step-0 wheel forces over −ω²), deck acceleration
+    a_i·q̈ over the modes kept, vehicle accelerations and contact forces; start them at the
+    start state's values."""
+
+    station_shapes: np.ndarray  # (S, n) s_i
+    acceleration_shapes: np.ndarray  # (S, n) a_i: s_i on the modes kept (cut-off), 0 elsewhere
+    static_modal: np.ndarray  # (W, n) −N_w(0) / ω_j²
+    deflection: np.ndarray  # (S,) max −w
+    static: np.ndarray  # (S,) max −w_static
+    acceleration: np.ndarray  # (S,) max |a|
+    vehicle_acceleration: np.ndarray  # (n_v,) max |ü|
+    min_contact_force: np.ndarray  # (W,)
+    max_contact_force: np.ndarray  # (W,)
 
 
 class StepState(NamedTuple):
@@ -118,6 +167,26 @@ class Workspace(NamedTuple):
     law_state: np.ndarray  # (E, laws.STATE_WIDTH) committed states of the elements' laws (NaN:
     # relaxed at the current deflection; the static start)
     law_trial: np.ndarray  # (E, laws.STATE_WIDTH) their states at the evaluated deflection
+
+
+class StepScratch(NamedTuple):
+    """Scratch arrays of a step, allocated once per block (kept out of :class:`Workspace`:
+    every array of a contract passed to a compiled call costs a reference count)."""
+
+    shapes: np.ndarray  # (3, W, n) φ, φ', φ'' at the wheels at the current step (WheelShapes)
+    on: np.ndarray  # (W,) int: the effective solve's wheels on the deck, ...
+    g: np.ndarray  # (W,)
+    c: np.ndarray  # (n,)
+    v: np.ndarray  # (W, n)
+    small: np.ndarray  # (W, W)
+    rhs: np.ndarray  # (W,)
+
+
+@jitable
+def step_scratch(n_wheels: int, n_modes: int) -> StepScratch:
+    return StepScratch(np.zeros((3, n_wheels, n_modes)), np.zeros(n_wheels, dtype=np.int64),
+                       np.zeros(n_wheels), np.zeros(n_modes), np.zeros((n_wheels, n_modes)),
+                       np.zeros((n_wheels, n_wheels)), np.zeros(n_wheels))  # fmt: skip
 
 
 class BlockOutputs(NamedTuple):
@@ -172,6 +241,12 @@ def block_outputs(steps: int, n_y: int, n_vehicle: int, n_wheels: int,
     return BlockOutputs(*(rows(n_y) for _ in range(3)), *(rows(n_vehicle) for _ in range(3)),
                         rows(n_wheels), rows(n_elements), rows(n_elements), rows(n_rail, 3),
                         rows(n_rail, 3), rows(n_rail), rows(n_rail))  # fmt: skip
+
+
+def no_maxima(n_modes: int) -> RunMaxima:
+    """Maxima that fold nothing (a recorded run)."""
+    none = np.zeros((0, n_modes))
+    return RunMaxima(none, none.copy(), none.copy(), *(np.zeros(0) for _ in range(6)))
 
 
 class BatchInputs(NamedTuple):

@@ -140,13 +140,15 @@ def assemble(
     *,
     rails: RailPair | RailProfile | None = None,
     structure: ModalBridge | TrackStructure | None = None,
+    train: VehicleSubsystem | None = None,
 ) -> CoupledSystem:
     """Build the coupled system of a scenario: blocks assembled once, wheels and links
     tabulated, the structure (deck, or track on the deck) reduced to its modes, rails from the
     scenario's irregularity. ``rails`` (a RailPair: wheels left of the track axis read the left
     rail, right of it the right one, on it the mean; or one profile for all) and ``structure``
-    override what the scenario would give."""
-    train = train_subsystem(scenario)
+    override what the scenario would give; ``train`` is ``train_subsystem(scenario)`` built
+    ahead (it does not depend on the speed: sweeps build it once per case)."""
+    train = train_subsystem(scenario) if train is None else train
     static_u, static_loads = static_wheel_loads(train)
     wheels = train.wheels
     with_dof = np.array([w.dof is not None for w in wheels])

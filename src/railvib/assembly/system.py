@@ -30,7 +30,16 @@ import numpy as np
 
 from .._kernels import compiled_residual, coupled_residual
 from ..bridges import ModalBridge
-from ..contracts import ResidualConstants, StepInputs, sparse_rows, workspace
+from ..contracts import (
+    NODAL,
+    SINE,
+    TABULATED,
+    ResidualConstants,
+    StepInputs,
+    WheelShapes,
+    sparse_rows,
+    workspace,
+)
 from ..irregularity import FlatProfile, RailProfile
 from ..laws import LAWS
 from ..scenario import SolverSettings
@@ -48,8 +57,9 @@ class WheelPoints:
     """Where the wheels are at one instant (or, with a leading time axis, at many): positions,
     mode values and rail profile there, and the prescribed modal loads."""
 
+    time: np.ndarray  # () or (K,) the instants
     position: np.ndarray
-    phi: np.ndarray
+    phi: np.ndarray  # (..., W, n), or (..., 0, 0) where the kernel evaluates the shapes
     slope: np.ndarray
     curvature: np.ndarray
     profile: np.ndarray
@@ -67,8 +77,9 @@ class WheelPoints:
         single = self.position.ndim == 1
         shapes = np.stack([self.phi, self.slope, self.curvature], axis=-3)
         profile = np.stack([self.profile, self.profile_slope, self.profile_curvature], axis=-2)
-        inputs = (shapes, profile, self.modal_load, self.lateral_shapes, self.lateral_profile,
-                  self.track_curvature, self.vehicle_load)  # fmt: skip
+        inputs = (np.asarray(self.time, dtype=float), shapes, profile, self.modal_load,
+                  self.lateral_shapes, self.lateral_profile, self.track_curvature,
+                  self.vehicle_load)  # fmt: skip
         if single:
             return StepInputs(*(a[None] for a in inputs))
         return StepInputs(*inputs)
@@ -309,19 +320,25 @@ class CoupledSystem:
         """Wheel points at time t (arrays over wheels, and wheels × modes)."""
         x = self.wheel_positions(t)
         phi, dphi, ddphi = self.bridge.shapes(x, self.lateral_of(x))
-        return WheelPoints(x, phi, dphi, ddphi, *self.rail_profile_values(x), self.modal_load(x),
-                           self.lateral_shapes_at(x[None])[0], self.rail_lateral_values(x),
-                           self.track_curvature_at(x), self.vehicle_load(self.speed * t))
+        return WheelPoints(np.float64(t), x, phi, dphi, ddphi, *self.rail_profile_values(x),
+                           self.modal_load(x), self.lateral_shapes_at(x[None])[0],
+                           self.rail_lateral_values(x), self.track_curvature_at(x),
+                           self.vehicle_load(self.speed * t))  # fmt: skip
 
-    def wheel_points_block(self, times: np.ndarray) -> WheelPoints:
-        """Wheel points at many times: arrays with a leading time axis."""
-        x = self.speed * np.asarray(times)[:, None] - self.wheel_distance[None, :]
-        shape = x.shape + (self.n_modes,)
-        lateral = self.lateral_of(x).ravel()
-        phi, dphi, ddphi = (a.reshape(shape) for a in self.bridge.shapes(x.ravel(), lateral))
-        return WheelPoints(x, phi, dphi, ddphi, *self.rail_profile_values(x), self.modal_load(x),
-                           self.lateral_shapes_at(x), self.rail_lateral_values(x),
-                           self.track_curvature_at(x),
+    def wheel_points_block(self, times: np.ndarray, *, shapes: bool = True) -> WheelPoints:
+        """Wheel points at many times: arrays with a leading time axis. ``shapes=False`` leaves
+        the mode shapes out ((K, 0, 0): the kernels evaluate them from :attr:`wheel_shapes`)."""
+        times = np.asarray(times, dtype=float)
+        x = self.speed * times[:, None] - self.wheel_distance[None, :]
+        if shapes:
+            shape = x.shape + (self.n_modes,)
+            lateral = self.lateral_of(x).ravel()
+            phi, dphi, ddphi = (a.reshape(shape) for a in self.bridge.shapes(x.ravel(), lateral))
+        else:
+            phi = dphi = ddphi = np.zeros((times.size, 0, 0))
+        return WheelPoints(times, x, phi, dphi, ddphi, *self.rail_profile_values(x),
+                           self.modal_load(x), self.lateral_shapes_at(x),
+                           self.rail_lateral_values(x), self.track_curvature_at(x),
                            self.vehicle_load(self.speed * np.asarray(times)))  # fmt: skip
 
     # -- physics ------------------------------------------------------------------------
@@ -370,12 +387,40 @@ class CoupledSystem:
         kernel = compiled_residual() if compiled else coupled_residual
         work = workspace(len(self.vehicle_dofs), len(self.wheel_names), len(self.element_names),
                          self.rail.size)  # fmt: skip
-        kernel(y, yd, ydd, 0, points.step_inputs(), self.residual_constants, work, out)
+        inputs = points.step_inputs()
+        kernel(y, yd, ydd, inputs.shapes[0], 0, inputs, self.residual_constants, work, out)
         return out, Kinematics(points.position, work.u, work.ud, work.udd, work.contact_force,
                                work.element_force, work.element_deflection, work.contact_gap,
                                work.contact_rate, work.rail_force, work.rail_creepage,
                                work.rail_shift, work.flange_force,
                                work.law_trial)  # fmt: skip
+
+    @cached_property
+    def wheel_shapes(self) -> WheelShapes:
+        """The kernels' :class:`~railvib.contracts.WheelShapes`: the deck's sine closed form or
+        nodal element values at the wheels, evaluated in the step loop; TABULATED (shapes from
+        ``wheel_points_block``) for decks with neither."""
+        bridge, n, wheels = self.bridge, self.n_modes, len(self.wheel_names)
+        c = np.ascontiguousarray
+        empty = dict(wave_numbers=np.zeros(n), amplitude=np.zeros((wheels, n)),
+                     nodes=np.zeros(2), element_dofs=np.zeros((0, 1, 4), dtype=np.int64),
+                     values=np.zeros((0, 0, n)), wheel_weight=np.zeros((wheels, 0)))  # fmt: skip
+        common = dict(wheel_distance=c(self.wheel_distance, dtype=float))
+        if bridge.sine is not None:
+            sine = bridge.sine
+            amplitude = sine.amplitudes[None, :] + self.wheel_lateral[:, None] * sine.per_lateral
+            return WheelShapes(kind=SINE, extent=np.array([0.0, sine.length]), **common,
+                               **(empty | dict(wave_numbers=c(sine.wave_numbers, dtype=float),
+                                               amplitude=c(amplitude, dtype=float))))  # fmt: skip
+        if bridge.nodal is not None:
+            nodal = bridge.nodal
+            return WheelShapes(kind=NODAL, extent=np.array(nodal.extent, dtype=float), **common,
+                               **(empty | dict(nodes=c(nodal.nodes, dtype=float),
+                                               element_dofs=c(nodal.element_dofs, dtype=np.int64),
+                                               values=c(nodal.values, dtype=float),
+                                               wheel_weight=c(nodal.line_weights(
+                                                   self.wheel_lateral), dtype=float))))  # fmt: skip
+        return WheelShapes(kind=TABULATED, extent=np.zeros(2), **common, **empty)
 
     @cached_property
     def residual_constants(self) -> ResidualConstants:

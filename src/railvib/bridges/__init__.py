@@ -14,7 +14,7 @@ from ._common import SineModes
 from .cable_stayed import Cables, CableStayedBridge, Tower
 from .continuous import ContinuousBeam, ElasticBearing
 from .curved import CurvedBeam
-from .modal import ModalBridge, SineShapes
+from .modal import ModalBridge, NodalShapes, SineShapes
 from .plate import LevyPlate, OrthotropicRigidities, PlateDeck
 from .sections import MonosymmetricISection, SectionProperties, section_from_geometry
 from .simply_supported import SimplySupportedBeam
@@ -35,6 +35,7 @@ __all__ = [
     "ElasticBearing",
     "LevyPlate",
     "ModalBridge",
+    "NodalShapes",
     "MonosymmetricISection",
     "OrthotropicRigidities",
     "PlateDeck",

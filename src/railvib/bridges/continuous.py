@@ -35,7 +35,7 @@ from pydantic import Discriminator, Field, Tag, model_validator
 from .._model import Model
 from ..units import quantity
 from ._common import CutoffFrequency, Modes, SpanLength, check_truncation, retained
-from .modal import ModalBridge
+from .modal import ModalBridge, NodalShapes
 
 _GAUSS_POINTS, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(4)
 _GAUSS_POINTS, _GAUSS_WEIGHTS = (_GAUSS_POINTS + 1) / 2, _GAUSS_WEIGHTS / 2  # on [0, 1]
@@ -394,6 +394,27 @@ class ContinuousBeam(Model):
             damping_ratios=np.full(keep.size, self.damping_ratio),
             shapes=shapes,
             values=values,
+            nodal=_nodal_shapes(length, nodes, bending, w_modes,
+                                None if torsion is None else (torsion, t_modes)),
             twist_shapes=None if torsion is None else twist,
             lateral_shapes=None if lateral is None else lateral_shapes,
         )
+
+
+def _nodal_shapes(length: float, nodes: np.ndarray, bending, w_modes: np.ndarray,
+                  torsion) -> NodalShapes:  # fmt: skip
+    """The vertical shapes w + y θ as :class:`~railvib.bridges.NodalShapes`: the bending line
+    (weight 1) and, with ``torsion`` = (its DOF map, its modes), the torsion line (weight y)."""
+    lines = [(bending, w_modes)] + ([] if torsion is None else [torsion])
+    rows = max(modes.shape[0] for _, modes in lines)
+    values = np.zeros((len(lines), rows, w_modes.shape[1]))
+    for line, (_, modes) in enumerate(lines):
+        values[line, : modes.shape[0]] = modes
+
+    def weights(y: np.ndarray) -> np.ndarray:
+        y = np.asarray(y, dtype=float).reshape(-1)
+        return np.column_stack([np.ones(y.size), y][: len(lines)])
+
+    return NodalShapes(extent=(0.0, length), nodes=nodes,
+                       element_dofs=np.stack([np.asarray(d.element_dofs) for d, _ in lines]),
+                       values=values, line_weights=weights)  # fmt: skip

@@ -30,6 +30,20 @@ class SineShapes:
 
 
 @dataclass(frozen=True)
+class NodalShapes:
+    """Shapes interpolated from nodal mode values by cubic Hermite elements (rails, FE beams):
+    φ_j(x, y) = Σ_l c_l(y) Σ_a N_a(ξ) values[l, element_dofs[l, e, a], j] on the element e
+    holding x, zero off ``extent`` (``railvib.track.rail.hermite``; kernels evaluate the same
+    sum in their step loop). ``line_weights(y)`` gives c_l, shape ``(len(y), lines)``."""
+
+    extent: tuple[float, float]
+    nodes: np.ndarray  # (N,) ascending
+    element_dofs: np.ndarray  # (lines, N − 1, 4)
+    values: np.ndarray  # (lines, n_dofs, n_modes)
+    line_weights: Callable[[np.ndarray], np.ndarray]
+
+
+@dataclass(frozen=True)
 class ModalBridge:
     """Modal basis of a bridge deck (vertical displacement of the track axis).
 
@@ -46,7 +60,8 @@ class ModalBridge:
     the three arrays for the lateral displacement (+y, to the left of the direction of travel)
     of the rail point at (x, y): the deck's lateral forces from wheelsets that steer load the
     modes through them. ``sine``, for decks whose vertical shapes are sines, is their closed
-    form (:class:`SineShapes`).
+    form (:class:`SineShapes`); ``nodal``, for shapes interpolated from nodal values, their
+    element data (:class:`NodalShapes`): compiled kernels evaluate either in their step loop.
 
     The structure interface :func:`railvib.record` and the batched sweeps read (shared with
     :class:`railvib.track.TrackStructure`): :attr:`bridge` (the modal basis the wheels load),
@@ -63,6 +78,7 @@ class ModalBridge:
     values: Callable[..., np.ndarray] | None = None
     lateral_shapes: ShapeFunction | None = None
     sine: SineShapes | None = None
+    nodal: NodalShapes | None = None
 
     @property
     def n_modes(self) -> int:

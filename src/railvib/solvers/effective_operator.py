@@ -25,7 +25,7 @@ import numpy as np
 
 from .._kernels import compiled_solve, effective_solve
 from ..assembly import CoupledSystem, WheelPoints
-from ..contracts import SolveConstants, sparse_rows
+from ..contracts import SolveConstants, sparse_rows, step_scratch
 from ..errors import ModelError
 
 
@@ -111,5 +111,6 @@ class EffectiveOperator:
         """d with S d = b (``compiled=False``: the same kernel as plain Python)."""
         out = np.empty(b.size)
         kernel = compiled_solve() if compiled else effective_solve
-        kernel(b, 0, points.step_inputs().shapes, self.constants, out)
+        scratch = step_scratch(points.position.shape[-1], self.constants.n_modes)
+        kernel(b, points.step_inputs().shapes[0], self.constants, scratch, out)
         return out

@@ -24,7 +24,7 @@ import numpy as np
 from .._kernels import MAX_CONTACT_ITERATIONS, advance_block, compiled_advance_block
 from ..assembly import CoupledSystem, Kinematics, WheelPoints
 from ..assembly.system import FORCE
-from ..contracts import StepState, block_outputs, workspace
+from ..contracts import TABULATED, RunMaxima, StepState, block_outputs, no_maxima, workspace
 from ..errors import NumericalError
 from ..irregularity import warn_resolution
 from ..limits import check_steps, values_per_step
@@ -249,18 +249,9 @@ class StateStream:
             yield from block.states()
 
     def blocks(self) -> Iterator[StateBlock]:
-        system, h, alpha = self.system, self.time_step, self.alpha
-        beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
-        w_c, w_k = (1 + alpha) * gamma * h, (1 + alpha) * beta * h**2
-        solve_constants = EffectiveOperator(system, 1.0, w_c, w_k).constants
-        step_block = compiled_advance_block() if self.compiled else advance_block
-        t0 = self.times[0]
-        y, yd, ydd = initial_state(system, t0, compiled=self.compiled)
-        if not np.all(np.isfinite(y)):
-            self._fail(0, y, "non-finite static equilibrium")
-        start = system.wheel_points(t0)
-        r_int, _ = system.residual(start, y, yd, np.zeros_like(y), compiled=self.compiled)
-        _, kin = system.residual(start, y, yd, ydd, compiled=self.compiled)
+        """The run as :class:`StateBlock` arrays: the start state, then blocks of
+        :attr:`block_size` steps."""
+        y, yd, ydd, r_int, start, kin = self._start()
         yield StateBlock(0, self.times[:1], y[None], yd[None], ydd[None],
                          kin.vehicle_displacement[None], kin.vehicle_velocity[None],
                          kin.vehicle_acceleration[None], kin.contact_force[None],
@@ -269,37 +260,85 @@ class StateStream:
                          kin.flange_force[None], start.position[None],
                          start.profile[None])  # fmt: skip
         state = StepState(y.copy(), yd.copy(), ydd.copy(), r_int.copy())
-        sizes = (y.size, len(system.vehicle_dofs), len(system.wheel_names),
+        for first, times, points, outputs in self._steps(state, kin, no_maxima(self.system.n_modes),
+                                                         record=True):  # fmt: skip
+            yield StateBlock(first, times, **outputs._asdict(), wheel_position=points.position,
+                             wheel_irregularity=points.profile)
+
+    def start_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, Kinematics]:
+        """(y, ẏ, ÿ, kinematics) at the first instant (see :func:`initial_state`)."""
+        y, yd, ydd, _, _, kin = self._start()
+        return y, yd, ydd, kin
+
+    def fold_maxima(self, maxima: RunMaxima) -> None:
+        """Advance the whole run without recording it, folding every step into ``maxima``
+        (:class:`~railvib.contracts.RunMaxima`, started at the start state's values; the
+        batched sweeps of vehicles with DOFs). The steps are those :meth:`blocks` takes, by the
+        same kernel; a step that fails is re-run recorded, to raise the error with its DOF."""
+        y, yd, ydd, r_int, _, kin = self._start()
+        state = StepState(y.copy(), yd.copy(), ydd.copy(), r_int.copy())
+        for _ in self._steps(state, kin, maxima, record=False):
+            pass
+
+    def _start(self):
+        """(y, ẏ, ÿ, R_int, wheel points, kinematics) at the first instant."""
+        system, t0 = self.system, self.times[0]
+        y, yd, ydd = initial_state(system, t0, compiled=self.compiled)
+        if not np.all(np.isfinite(y)):
+            self._fail(0, y, "non-finite static equilibrium")
+        start = system.wheel_points(t0)
+        r_int, _ = system.residual(start, y, yd, np.zeros_like(y), compiled=self.compiled)
+        _, kin = system.residual(start, y, yd, ydd, compiled=self.compiled)
+        return y, yd, ydd, r_int, start, kin
+
+    def _steps(self, state: StepState, start: Kinematics, maxima: RunMaxima, *, record: bool):
+        """(first step, times, wheel points, outputs) of each block advanced from ``state``
+        (outputs without rows unless ``record``); raises NumericalError on a failed step."""
+        system, h, alpha = self.system, self.time_step, self.alpha
+        beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
+        w_c, w_k = (1 + alpha) * gamma * h, (1 + alpha) * beta * h**2
+        solve_constants = EffectiveOperator(system, 1.0, w_c, w_k).constants
+        step_block = compiled_advance_block() if self.compiled else advance_block
+        sizes = (state.y.size, len(system.vehicle_dofs), len(system.wheel_names),
                  len(system.element_names), system.rail.size)  # fmt: skip
         work = workspace(*sizes[1:])
-        work.law_state[:] = kin.law_state  # laws with a state: relaxed at the static start
-        constants = system.step_constants(h)
+        work.law_state[:] = start.law_state  # laws with a state: relaxed at the static start
+        constants, shapes = system.step_constants(h), system.wheel_shapes
+        tabulated = shapes.kind == TABULATED
         for first in range(1, self.n_steps + 1, self.block_size):
             times = self.times[first : first + self.block_size]
-            points = system.wheel_points_block(times)
-            outputs = block_outputs(times.size, *sizes)
+            points = system.wheel_points_block(times, shapes=tabulated)
+            outputs = block_outputs(times.size if record else 0, *sizes)
             bad = step_block(state, points.step_inputs(), h, alpha, constants, solve_constants,
-                             work, outputs)  # fmt: skip
+                             shapes, work, outputs, maxima)  # fmt: skip
+            if bad != -1 and not record:
+                for _ in self.blocks():  # the same steps, recorded: raises with the DOF
+                    pass
             if bad >= 0:
                 self._fail(first + bad, outputs.acceleration[bad], "non-finite acceleration")
             if bad <= -2:
                 self._not_converged(first - 2 - bad, state)
-            done = times.size
-            for name in ("displacement", "velocity", "acceleration"):
-                values = getattr(outputs, name)[:done]
-                if not np.isfinite(values).all():
-                    k = int(np.flatnonzero(~np.isfinite(values).all(axis=1))[0])
-                    self._fail(first + k, values[k], f"non-finite {name}")
-            for name in ("contact_force", "element_force"):
-                values = getattr(outputs, name)[:done]
-                if values.size and not np.isfinite(values).all():
-                    k, j = (int(i[0]) for i in np.nonzero(~np.isfinite(values)))
-                    names = system.wheel_names if name == "contact_force" else system.element_names
-                    raise NumericalError(f"non-finite {name.replace('_', ' ')} on {names[j]}",
-                                         time=float(self.times[first + k]), step=first + k,
-                                         dof=names[j])  # fmt: skip
-            yield StateBlock(first, times, **outputs._asdict(), wheel_position=points.position,
-                             wheel_irregularity=points.profile)
+            if record:
+                self._check_finite(first, times, outputs)
+            yield first, times, points, outputs
+
+    def _check_finite(self, first: int, times: np.ndarray, outputs) -> None:
+        """NumericalError at the first non-finite state or contact/element force of a block."""
+        system = self.system
+        done = times.size
+        for name in ("displacement", "velocity", "acceleration"):
+            values = getattr(outputs, name)[:done]
+            if not np.isfinite(values).all():
+                k = int(np.flatnonzero(~np.isfinite(values).all(axis=1))[0])
+                self._fail(first + k, values[k], f"non-finite {name}")
+        for name in ("contact_force", "element_force"):
+            values = getattr(outputs, name)[:done]
+            if values.size and not np.isfinite(values).all():
+                k, j = (int(i[0]) for i in np.nonzero(~np.isfinite(values)))
+                names = system.wheel_names if name == "contact_force" else system.element_names
+                raise NumericalError(f"non-finite {name.replace('_', ' ')} on {names[j]}",
+                                     time=float(self.times[first + k]), step=first + k,
+                                     dof=names[j])  # fmt: skip
 
     def _not_converged(self, step: int, state: StepState) -> None:
         """NumericalError for force-law iterations that did not converge at ``step``: the

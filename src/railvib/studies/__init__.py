@@ -2,6 +2,7 @@
 executors, a resumable store, statistics): maps of simulate."""
 
 from .batched import batch_obstacle, batched_speed_summary, is_batchable
+from .coupled_batch import coupled_batch_obstacle, coupled_speed_summary
 from .fields import with_field
 from .runner import StudyRun, assemble, run_study
 from .specs import expand_trains, parse_vary
@@ -21,6 +22,8 @@ __all__ = [
     "batch_obstacle",
     "batched_speed_summary",
     "case_summary",
+    "coupled_batch_obstacle",
+    "coupled_speed_summary",
     "cases",
     "expand_trains",
     "is_batchable",

@@ -2,7 +2,9 @@
 
 ``map_cases`` keeps the order of its items (sweeps). ``map_completed`` yields each item with
 its result as it completes, in any order (studies key their results by content, so the order
-cannot matter): ``serial``; ``process`` (:class:`concurrent.futures.ProcessPoolExecutor`);
+cannot matter): ``serial``; ``threads`` (sweeps only: :class:`concurrent.futures.
+ThreadPoolExecutor`, which pays where the work releases the GIL, as the batched coupled-sweep
+kernel does); ``process`` (:class:`concurrent.futures.ProcessPoolExecutor`);
 ``dask`` (``distributed``: the scheduler at ``scheduler``, e.g. ``tcp://host:8786`` or one
 started by ``dask-jobqueue``, or else a :class:`distributed.LocalCluster` of ``workers``
 single-threaded worker processes). A task that raises, or whose worker dies past Dask's
@@ -13,7 +15,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from contextlib import contextmanager
 from typing import Literal, TypeVar
 
@@ -21,23 +23,34 @@ from ..errors import ModelError
 
 T = TypeVar("T")
 R = TypeVar("R")
-ExecutorName = Literal["serial", "process"]
+ExecutorName = Literal["serial", "threads", "process"]
 StudyExecutor = Literal["serial", "process", "dask"]
 EXECUTORS = ("serial", "process", "dask")
+
+
+def check_executor(executor: str) -> None:
+    """ModelError unless ``executor`` is one :func:`map_cases` knows."""
+    if executor not in ("serial", "threads", "process"):
+        raise ModelError(f"executor = {executor!r} is not known; use 'serial', 'threads' or "
+                         "'process'")  # fmt: skip
 
 
 def map_cases(
     func: Callable[[T], R], items: Iterable[T], executor: ExecutorName = "serial",
     workers: int | None = None,
 ) -> Iterator[R]:  # fmt: skip
-    """``func`` over ``items`` in order; ``process`` uses a pool of ``workers`` processes."""
+    """``func`` over ``items`` in order; ``threads`` and ``process`` use a pool of ``workers``
+    threads or processes."""
     if executor == "serial":
         yield from map(func, items)
+    elif executor == "threads":
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            yield from pool.map(func, items)
     elif executor == "process":
         with ProcessPoolExecutor(max_workers=workers) as pool:
             yield from pool.map(func, items)
     else:
-        raise ModelError(f"executor = {executor!r} is not known; use 'serial' or 'process'")
+        check_executor(executor)
 
 
 @contextmanager

@@ -3,14 +3,18 @@
 ``sweep`` maps ``simulate`` over scenario copies and reduces each run to its summary
 (:func:`case_summary`): max deflection, dynamic amplification and max deck acceleration per
 station, max vehicle acceleration per DOF and contact-force extremes per wheel. Trains of moving
-forces advance all speeds of a case together (:mod:`railvib.studies.batched`); anything else is
-mapped over an executor, one run per speed. The result is an ``xarray.Dataset`` with dims
-(``train``, the varied fields, ``speed``) for the summary quantities.
+forces advance all speeds of a case together (:mod:`railvib.studies.batched`), and so do
+vehicles with DOFs on decks with sine mode shapes (:mod:`railvib.studies.coupled_batch`: one
+compiled run per speed, summary maxima on the fly, speeds on threads with
+``executor="threads"``); anything else is mapped over an executor, one run per speed. The
+result is an ``xarray.Dataset`` with dims (``train``, the varied fields, ``speed``) for the
+summary quantities.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
 import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -26,7 +30,8 @@ from ..results import __version__
 from ..scenario import Scenario
 from ..simulate import simulate
 from .batched import batch_obstacle, batched_speed_summary
-from .executors import ExecutorName, map_cases
+from .coupled_batch import coupled_batch_obstacle, coupled_speed_summary
+from .executors import ExecutorName, check_executor, map_cases
 from .fields import speeds_in_si, with_field, with_speed, with_train
 
 BATCH_SIZE = 32  # speeds advanced together by the batched path
@@ -166,6 +171,19 @@ def check_en1990_cutoff(
         raise ModelError(list(dict.fromkeys(problems)), title="too few bridge modes for EN 1990")
 
 
+def batch_path(model: Scenario) -> tuple[str | None, str | None]:
+    """(path, obstacle): ``"forces"`` (moving forces, :mod:`railvib.studies.batched`),
+    ``"coupled"`` (vehicles with DOFs, :mod:`railvib.studies.coupled_batch`) or None with the
+    reason the speeds must run one at a time."""
+    obstacle = batch_obstacle(model)
+    if obstacle is None:
+        return "forces", None
+    if not any(vehicle.type != "moving_force" for vehicle in model.train):
+        return None, obstacle
+    obstacle = coupled_batch_obstacle(model)
+    return ("coupled", None) if obstacle is None else (None, obstacle)
+
+
 def run_case(
     scenario: Scenario, case: Case, *, speeds: Sequence,
     cutoff_frequency: float | str | None = None,
@@ -175,17 +193,20 @@ def run_case(
     model = case_scenario(scenario, case)
     cutoff_frequency = _cutoff(model, cutoff_frequency)
     si_speeds = speeds_in_si(speeds)
-    obstacle = batch_obstacle(model) if batch else "batching switched off"
+    path, obstacle = batch_path(model) if batch else (None, "batching switched off")
     if batch and obstacle is not None and len(si_speeds) > 1:
         warnings.warn(f"{case.label}: running the {len(si_speeds)} speeds one at a time, "
                       f"not batched: {obstacle}", RailvibWarning, stacklevel=2)  # fmt: skip
-    if obstacle is None:
+    if path == "forces":
         # chunks of similar speeds: similar run lengths, so small, little-padded load arrays
         order = np.argsort(si_speeds)
         chunks = [order[i : i + BATCH_SIZE] for i in range(0, order.size, BATCH_SIZE)]
         parts = [batched_speed_summary(model, np.array(si_speeds)[c], cutoff_frequency)
                  for c in chunks]  # fmt: skip
         summary = xr.concat(parts, dim="speed").isel(speed=np.argsort(order))
+    elif path == "coupled":
+        threads = (workers or os.cpu_count() or 1) if executor == "threads" else 1
+        summary = coupled_speed_summary(model, si_speeds, cutoff_frequency, threads=threads)
     else:
         jobs = [(model, v, cutoff_frequency) for v in si_speeds]
         runs = list(map_cases(_one_speed, jobs, executor, workers))
@@ -224,6 +245,7 @@ def sweep(
     finishes.
     """
     vary = dict(vary or {})
+    check_executor(executor)
     if cutoff_frequency == "en1990":
         check_en1990_cutoff(scenario, vary, trains)
     speeds = speeds_in_si(vary.get("speed", [scenario.speed]))  # parsed once, not per case

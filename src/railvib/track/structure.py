@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..bridges import ModalBridge
+from ..bridges import ModalBridge, NodalShapes
 from ..errors import ModelError
 from .layers import Rail, Support, WinklerFoundation
 from .rail import RailMesh
@@ -197,13 +197,20 @@ class TrackStructure:
     @cached_property
     def bridge(self) -> ModalBridge:
         """The modal subsystem for the coupled solver (rail under the wheel)."""
+        mesh, lines = self.layout.mesh, self.layout.lines
         return ModalBridge(
             length=self.bridge_length,
             circular_frequencies=self.circular_frequencies,
             damping_ratios=self.damping_ratios,
             shapes=self.rail_shapes,
             values=lambda x, y=None: self.rail_shapes(x, y, derivatives=False),
-        )
+            nodal=NodalShapes(
+                extent=self.extent, nodes=mesh.nodes,
+                element_dofs=np.broadcast_to(mesh.element_dofs, (lines,) + mesh.element_dofs.shape),
+                values=self._rail_modes,
+                line_weights=lambda y: _line_weights(self.layout, y, np.size(y)),
+            ),
+        )  # fmt: skip
 
     def deck_shapes(self, x, y=None) -> np.ndarray:
         """Deck displacement per unit modal coordinate at stations ``x`` (``(len(x), n_modes)``),

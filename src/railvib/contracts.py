@@ -176,12 +176,13 @@ def block_outputs(steps: int, n_y: int, n_vehicle: int, n_wheels: int,
 
 class BatchInputs(NamedTuple):
     """Inputs of the batched moving-force sweep kernel (``studies._batch_kernel``), one run s
-    per speed. The load rows come either from ``force`` or, with ``sine_forcing``, from the
-    closed-form sine shapes evaluated in the step loop (``force`` is then (S, 0, n))."""
+    per speed, on the time grid t_k = start_time + k time_step. The load rows come either from
+    ``force`` or, with ``sine_forcing``, from the closed-form sine shapes evaluated in the step
+    loop (``force`` is then (S, 0, n))."""
 
     sine_forcing: bool
     force: np.ndarray  # (S, K, n) Σ_w P_w φ_j(x_w(t_k)) − prescribed modal loads
-    times: np.ndarray  # (S, K) t_k of each run (sine_forcing; else (S, 0))
+    start_time: np.ndarray  # (S,) t_0 of each run
     speed: np.ndarray  # (S,) m/s
     wheel_distance: np.ndarray  # (W,) d_w behind the first wheel: x_w = v t − d_w
     wheel_load: np.ndarray  # (W,) P_w (N, z up: a weight is negative)

@@ -5,6 +5,11 @@ deck) reduced to its modes, the rails from the scenario's irregularity."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
 import numpy as np
 from scipy.linalg import block_diag
 from scipy.optimize import brentq
@@ -135,6 +140,89 @@ def _track_structure(scenario: Scenario, deck: ModalBridge | None, interval, spe
     return track_structure(scenario.track, deck, x_start - 10.0, x_end + 10.0)
 
 
+@dataclass(frozen=True)
+class SpeedFreeParts:
+    """What :func:`assemble` builds that no speed changes: the train subsystem and its static
+    state, the wheel, law, rail-link and curve tables, the deck's modes and the stations. A
+    sweep over speed builds them once per case (:func:`assemble_speeds`)."""
+
+    train: VehicleSubsystem
+    static_u: np.ndarray
+    static_loads: np.ndarray
+    kind: np.ndarray
+    gaps: np.ndarray
+    contact: tuple[np.ndarray, np.ndarray, np.ndarray]  # law codes, rows, tangents
+    elements: tuple[np.ndarray, np.ndarray, np.ndarray]
+    distance: np.ndarray
+    deck: ModalBridge | None
+    stations: dict[str, Any]  # the CoupledSystem fields of the recording stations
+    rail: Any
+    curve: CurveTables
+    traction_row: np.ndarray
+
+
+def speed_free_parts(scenario: Scenario) -> SpeedFreeParts:
+    """The speed-independent part of ``assemble(scenario)``."""
+    train = train_subsystem(scenario)
+    static_u, static_loads = static_wheel_loads(train)
+    wheels = train.wheels
+    with_dof = np.array([w.dof is not None for w in wheels])
+    rigid = isinstance(scenario.contact, RigidContact)
+    kind = np.where(with_dof, RIGID if rigid else CONTACT, FORCE)
+    contact_laws = [None if rigid or w.dof is None else scenario.contact.law() for w in wheels]
+    gaps = np.array([0.0 if law is None else static_gap(law, n)
+                     for law, n in zip(contact_laws, static_loads, strict=True)])  # fmt: skip
+    element_deflection = np.array([e.row @ static_u for e in train.elements])
+    stations = {
+        "stations": np.array(scenario.stations()),
+        "station_spans": np.array(scenario.station_spans(), dtype=np.int64),
+        "station_names": np.array(scenario.station_labels(), dtype=str),
+        "span_bounds": tuple(scenario.span_bounds()),
+        "rail_stations": np.array(scenario.rail_stations()),
+    }
+    return SpeedFreeParts(
+        train=train, static_u=static_u, static_loads=static_loads, kind=kind, gaps=gaps,
+        contact=law_tables(contact_laws, gaps),
+        elements=law_tables([e.law for e in train.elements], element_deflection),
+        distance=np.array([w.offset for w in wheels], dtype=float),
+        deck=None if scenario.bridge is None else scenario.bridge.modal_basis(),
+        stations=stations,
+        rail=rail_tables(train.rail_links, [w.name for w in wheels], scenario.creep,
+                         static_loads, len(train.dof_names)),
+        curve=CurveTables.of(train.curve_loads, len(train.dof_names)),
+        traction_row=(np.zeros(len(train.dof_names)) if scenario.traction is None
+                      else traction_row(train.coupling)),
+    )  # fmt: skip
+
+
+class ScenarioProvenance(Mapping):
+    """A system's provenance (title, scenario JSON and its SHA-256, seed), computed from its
+    scenario when first read: the JSON costs more than the rest of one speed's assembly in a
+    sweep, which never writes it."""
+
+    def __init__(self, scenario: Scenario) -> None:
+        self._scenario = scenario
+
+    @cached_property
+    def _items(self) -> dict[str, str]:
+        scenario = self._scenario
+        return {
+            "title": f"railvib simulation of {scenario.name}",
+            "scenario_sha256": scenario.digest(),
+            "scenario_json": scenario.model_dump_json(),
+            "seed": str(getattr(scenario.irregularity, "seed", None) or "none"),
+        }
+
+    def __getitem__(self, key: str) -> str:
+        return self._items[key]
+
+    def __iter__(self):
+        return iter(self._items)
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+
 def assemble(
     scenario: Scenario,
     *,
@@ -146,28 +234,37 @@ def assemble(
     scenario's irregularity. ``rails`` (a RailPair: wheels left of the track axis read the left
     rail, right of it the right one, on it the mean; or one profile for all) and ``structure``
     override what the scenario would give."""
-    train = train_subsystem(scenario)
-    static_u, static_loads = static_wheel_loads(train)
-    wheels = train.wheels
-    with_dof = np.array([w.dof is not None for w in wheels])
-    rigid = isinstance(scenario.contact, RigidContact)
-    kind = np.where(with_dof, RIGID if rigid else CONTACT, FORCE)
-    contact_laws = [None if rigid or w.dof is None else scenario.contact.law() for w in wheels]
-    gaps = np.array([0.0 if law is None else static_gap(law, n)
-                     for law, n in zip(contact_laws, static_loads, strict=True)])  # fmt: skip
-    contact_codes, contact_rows, contact_tangent = law_tables(contact_laws, gaps)
-    element_deflection = np.array([e.row @ static_u for e in train.elements])
-    element_codes, element_rows, element_tangent = law_tables(
-        [e.law for e in train.elements], element_deflection
-    )
-    distance = np.array([w.offset for w in wheels], dtype=float)
+    return system_at_speed(scenario, speed_free_parts(scenario), rails=rails,
+                           structure=structure)  # fmt: skip
+
+
+def assemble_speeds(scenario: Scenario, speeds) -> list[CoupledSystem]:
+    """``assemble(scenario at v)`` for every v of ``speeds`` (m/s, floats already checked as
+    the ``speed`` field, e.g. by :func:`railvib.studies.fields.speeds_in_si`), with the
+    speed-independent parts (:func:`speed_free_parts`) built once: the same systems, by the
+    same code, as one ``assemble`` per speed."""
+    parts = speed_free_parts(scenario)
+    return [system_at_speed(scenario.model_copy(update={"speed": float(v)}), parts)
+            for v in speeds]  # fmt: skip
+
+
+def system_at_speed(
+    scenario: Scenario, parts: SpeedFreeParts, *,
+    rails: RailPair | RailProfile | None = None,
+    structure: ModalBridge | TrackStructure | None = None,
+) -> CoupledSystem:  # fmt: skip
+    """The coupled system of ``scenario`` from its speed-free ``parts`` and what depends on
+    ``scenario.speed``: the run's interval, the track over it, centrifugal loads, the rails,
+    the gyroscopic damping v G (see :func:`assemble`)."""
+    train, wheels, static_loads = parts.train, parts.train.wheels, parts.static_loads
+    distance = parts.distance
     last_wheel = float(distance.max())
     _check_traction(scenario, last_wheel)
 
     span = 0.0 if scenario.bridge is None else float(scenario.bridge.span)
     check_extent(scenario, run_interval(scenario.solver, scenario.speed, span, last_wheel),
                  last_wheel)  # fmt: skip
-    deck = None if scenario.bridge is None else scenario.bridge.modal_basis()
+    deck = parts.deck
     length = deck.length if deck is not None else 0.0
     interval = run_interval(scenario.solver, scenario.speed, length, last_wheel)
     if structure is None:
@@ -194,6 +291,8 @@ def assemble(
     else:
         profiles = (FlatProfile(),) * 3 if rails is None else (rails, rails, rails)
     lateral = np.array([w.lateral for w in wheels], dtype=float)
+    contact_codes, contact_rows, contact_tangent = parts.contact
+    element_codes, element_rows, element_tangent = parts.elements
     return CoupledSystem(
         bridge=bridge,
         structure=structure,
@@ -204,11 +303,12 @@ def assemble(
         vehicle_gravity=train.gravity,
         wheel_names=[w.name for w in wheels],
         wheel_distance=distance,
-        wheel_kind=kind.astype(np.int64),
+        wheel_kind=parts.kind.astype(np.int64),
         wheel_dof=np.array([-1 if w.dof is None else w.dof for w in wheels], dtype=np.int64),
         wheel_load=np.array([w.load for w in wheels], dtype=float),
         wheel_static_load=static_loads,
-        vehicle_static_displacement=static_u + _wheel_sinking(wheels, gaps, len(static_u)),
+        vehicle_static_displacement=parts.static_u + _wheel_sinking(wheels, parts.gaps,
+                                                                    len(parts.static_u)),
         wheel_rail=np.array([_rail_index(y) for y in lateral], dtype=np.int64),
         wheel_lateral=lateral,
         wheel_radial_load=radial,
@@ -222,27 +322,16 @@ def assemble(
         element_law=element_codes,
         element_parameters=element_rows,
         element_tangent=element_tangent,
-        rail=rail_tables(train.rail_links, [w.name for w in wheels], scenario.creep,
-                         static_loads, len(train.dof_names)),
-        curve=CurveTables.of(train.curve_loads, len(train.dof_names)),
+        rail=parts.rail,
+        curve=parts.curve,
         traction=scenario.traction,
-        traction_row=(np.zeros(len(train.dof_names)) if scenario.traction is None
-                      else traction_row(train.coupling)),  # fmt: skip
+        traction_row=parts.traction_row,
         speed=scenario.speed,
-        stations=np.array(scenario.stations()),
-        station_spans=np.array(scenario.station_spans(), dtype=np.int64),
-        station_names=np.array(scenario.station_labels(), dtype=str),
-        span_bounds=tuple(scenario.span_bounds()),
-        rail_stations=np.array(scenario.rail_stations()),
+        **parts.stations,
         solver=scenario.solver,
         rail_profiles=profiles,
         rail_lateral_profiles=lateral_profiles,
         alignment=scenario.alignment,
         irregularity=scenario.irregularity,
-        provenance={
-            "title": f"railvib simulation of {scenario.name}",
-            "scenario_sha256": scenario.digest(),
-            "scenario_json": scenario.model_dump_json(),
-            "seed": str(getattr(scenario.irregularity, "seed", None) or "none"),
-        },
-    )
+        provenance=ScenarioProvenance(scenario),
+    )  # fmt: skip

@@ -10,32 +10,84 @@ import numpy as np
 
 from .._jit import jitable
 
+ANCHOR_STEPS = 64
+"""Steps between exact evaluations of the sine phasors sin, cos(k_j v t) (rotated in between:
+the rotation's round-off, ~1e-16 a step, stays below ~1e-14)."""
+
 
 def modal_batch_maxima(inputs, maxima):
-    """Advance each run s from rest for ``n_steps[s]`` steps and keep, per station i,
-    ``deflection[s, i] = max_t −w``, ``static[s, i] = max_t −w_static`` and
+    """Advance each run s from rest for ``n_steps[s]`` steps of ``time_step[s]`` from
+    ``start_time[s]`` (t_k = t_0 + k h, the grid of the one-speed run) and keep, per station
+    i, ``deflection[s, i] = max_t −w``, ``static[s, i] = max_t −w_static`` and
     ``acceleration[s, i] = max_t |a|`` with w = shapes·q, w_static = −shapes·(force/ω²) and
     a = acceleration_shapes·q̈ (``inputs``: :class:`railvib.contracts.BatchInputs`,
     ``maxima``: :class:`railvib.contracts.BatchMaxima`).
 
     The load rows of the residual, f_j(t_k) = Σ_w P_w φ_j(x_w(t_k)), are ``force[s, k, j]``
     or, with ``inputs.sine_forcing``, evaluated here from the closed form
-    φ_j = (a_j + y_w b_j) sin(k_j x) for the wheels on the deck (x_w = v t_k − d_w), summed
-    over the wheels in their order, as the numpy forcing does. The update is that of
-    railvib._kernels.advance_block without coupled wheels, term for term, so the maxima equal
-    those of one-speed runs.
+    φ_j = (a_j + y_w b_j) sin(k_j x) for the wheels on the deck, x_first ≤ x_w ≤ x_last with
+    x_w = v t_k − d_w (the test of the one-speed forcing). By increasing d_w those wheels are
+    one run order[lo:hi] that only moves forward in time (:func:`wheel_window`, updated only
+    at the steps where it changes, :func:`next_window_change`), so
+
+        f_j = sin(k_j v t) Σ_run P a cos(k_j d) − cos(k_j v t) Σ_run P a sin(k_j d)
+
+    with the sums rebuilt when the run changes and the phasor (sin, cos)(k_j v t) evaluated
+    exactly every ``ANCHOR_STEPS`` steps and rotated by k_j v h in between. The update is that
+    of railvib._kernels.advance_block without coupled wheels, term for term, so the maxima
+    equal those of one-speed runs to round-off. Helpers get arrays, not the inputs tuple, and
+    the per-step work is written out in the loop: each helper call costs ~10 ns a step.
     """
     damping, stiffness, diagonal = inputs.damping, inputs.stiffness, inputs.diagonal
-    h, alpha, n_steps = inputs.time_step, inputs.alpha, inputs.n_steps
+    h, alpha, n_steps, start = inputs.time_step, inputs.alpha, inputs.n_steps, inputs.start_time
     shapes, acceleration_shapes = inputs.shapes, inputs.acceleration_shapes
     deflection, static, acceleration = maxima.deflection, maxima.static, maxima.acceleration
+    sine_forcing, force, wave_numbers = inputs.sine_forcing, inputs.force, inputs.wave_numbers
+    distance, extent = inputs.wheel_distance, inputs.deck_extent
     beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
     n, n_stations = damping.shape[0], shapes.shape[0]
     y, yd, ydd, r_int, f = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    w_static = np.zeros(n)
+    order, cos_part, sin_part = wheel_tables(inputs)
+    sine, cosine, rotate_sin, rotate_cos = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    sum_cos, sum_sin = np.zeros(n), np.zeros(n)
     for s in range(h.shape[0]):
-        hs = h[s]
+        hs, v, t0 = h[s], inputs.speed[s], start[s]
+        lo = hi = 0  # wheels order[lo:hi] on the deck
+        change, anchored = 0, 0  # next step the run changes; last exact phasor
+        for j in range(wave_numbers.shape[0]):  # none without sine forcing
+            rotate_sin[j] = np.sin(wave_numbers[j] * (v * hs))
+            rotate_cos[j] = np.cos(wave_numbers[j] * (v * hs))
         for k in range(n_steps[s] + 1):
-            step_load(inputs, s, k, f)
+            if not sine_forcing:
+                for j in range(n):
+                    f[j] = force[s, k, j]
+            elif k == change:
+                lo, hi = wheel_window(t0 + hs * k, v, lo, hi, distance, order, extent)
+                change = next_window_change(t0, hs, v, k, lo, hi, distance, order, extent)
+                for j in range(n):
+                    sum_cos[j] = sum_sin[j] = 0.0
+                for i in range(lo, hi):
+                    for j in range(n):
+                        sum_cos[j] += cos_part[i, j]
+                        sum_sin[j] += sin_part[i, j]
+                anchored = k - ANCHOR_STEPS
+            if sine_forcing and lo == hi:
+                for j in range(n):
+                    f[j] = 0.0
+            elif sine_forcing:
+                if k - anchored >= ANCHOR_STEPS:
+                    for j in range(n):
+                        phase = wave_numbers[j] * (v * (t0 + hs * k))
+                        sine[j], cosine[j] = np.sin(phase), np.cos(phase)
+                    anchored = k
+                else:
+                    for j in range(n):
+                        last_sin, last_cos = sine[j], cosine[j]
+                        sine[j] = last_sin * rotate_cos[j] + last_cos * rotate_sin[j]
+                        cosine[j] = last_cos * rotate_cos[j] - last_sin * rotate_sin[j]
+                for j in range(n):
+                    f[j] = sine[j] * sum_cos[j] - cosine[j] * sum_sin[j]
             if k == 0:
                 for j in range(n):
                     y[j] = yd[j] = ydd[j] = 0.0
@@ -53,38 +105,92 @@ def modal_batch_maxima(inputs, maxima):
                     ydd[j] = a
                     if alpha != 0.0:
                         r_int[j] = damping[j] * yd[j] + stiffness[j] * y[j] + f[j]
+            for j in range(n):
+                w_static[j] = -f[j] / stiffness[j]
             for i in range(n_stations):
-                w = w_static = acc = 0.0
+                w = ws = acc = 0.0
                 for j in range(n):
                     w += y[j] * shapes[i, j]
-                    w_static += (-f[j] / stiffness[j]) * shapes[i, j]
+                    ws += w_static[j] * shapes[i, j]
                     acc += ydd[j] * acceleration_shapes[i, j]
                 deflection[s, i] = max(deflection[s, i], -w)
-                static[s, i] = max(static[s, i], -w_static)
+                static[s, i] = max(static[s, i], -ws)
                 acceleration[s, i] = max(acceleration[s, i], abs(acc))
 
 
-@jitable(inline="always")
-def step_load(inputs, s: int, k: int, f) -> None:
-    """Write the load rows f_j of run ``s`` at step ``k`` into ``f`` (see
-    :func:`modal_batch_maxima`)."""
-    n = f.shape[0]
-    if not inputs.sine_forcing:
+@jitable
+def wheel_tables(inputs):
+    """(order, P_w (a_j + y_w b_j) cos(k_j d_w), P_w (a_j + y_w b_j) sin(k_j d_w)): the wheels
+    by increasing distance d_w (stable), and their load on sine mode j split as
+    sin(k(vt − d)) = sin(kvt) cos(kd) − cos(kvt) sin(kd). Empty tables without sine forcing."""
+    order = np.argsort(inputs.wheel_distance, kind="mergesort")
+    n_wheels = order.shape[0] if inputs.sine_forcing else 0
+    n = inputs.wave_numbers.shape[0]
+    cos_part, sin_part = np.zeros((n_wheels, n)), np.zeros((n_wheels, n))
+    for i in range(n_wheels):
+        w = order[i]
+        d, load, lateral = inputs.wheel_distance[w], inputs.wheel_load[w], inputs.wheel_lateral[w]
         for j in range(n):
-            f[j] = inputs.force[s, k, j]
-        return
-    for j in range(n):
-        f[j] = 0.0
-    t, v = inputs.times[s, k], inputs.speed[s]
-    x_first, x_last = inputs.deck_extent[0], inputs.deck_extent[1]
-    for w in range(inputs.wheel_distance.shape[0]):
-        x = v * t - inputs.wheel_distance[w]
-        if x < x_first or x > x_last:
-            continue
-        load, lateral = inputs.wheel_load[w], inputs.wheel_lateral[w]
-        for j in range(n):
-            amplitude = inputs.amplitudes[j] + lateral * inputs.per_lateral[j]
-            f[j] += amplitude * np.sin(inputs.wave_numbers[j] * x) * load
+            weight = (inputs.amplitudes[j] + lateral * inputs.per_lateral[j]) * load
+            cos_part[i, j] = weight * np.cos(inputs.wave_numbers[j] * d)
+            sin_part[i, j] = weight * np.sin(inputs.wave_numbers[j] * d)
+    return order, cos_part, sin_part
+
+
+@jitable
+def _entered(t: float, v: float, d: float, extent) -> bool:
+    return v * t - d >= extent[0]
+
+
+@jitable
+def _left(t: float, v: float, d: float, extent) -> bool:
+    return v * t - d > extent[1]
+
+
+@jitable
+def wheel_window(t: float, v: float, lo: int, hi: int, distance, order, extent):
+    """(lo, hi) at time t, from those of an earlier time: the wheels order[lo:hi] have
+    x_first ≤ v t − d ≤ x_last (``extent``)."""
+    while hi < order.shape[0] and _entered(t, v, distance[order[hi]], extent):
+        hi += 1
+    while lo < hi and _left(t, v, distance[order[lo]], extent):
+        lo += 1
+    return lo, hi
+
+
+@jitable
+def next_window_change(t0: float, h: float, v: float, k: int, lo: int, hi: int, distance,
+                       order, extent) -> int:  # fmt: skip
+    """The first step after ``k`` at which wheel order[hi] enters or order[lo] leaves the deck
+    (t = t0 + step h; a step past any run when neither will): estimated from the closed form,
+    then set by the exact tests of :func:`wheel_window`, which are monotone in time."""
+    out = np.iinfo(np.int64).max
+    if hi < order.shape[0]:
+        d = distance[order[hi]]
+        out = min(out, _first_step(t0, h, v, d, extent, k, True))
+    if lo < hi:
+        d = distance[order[lo]]
+        out = min(out, _first_step(t0, h, v, d, extent, k, False))
+    return out
+
+
+@jitable
+def _first_step(t0: float, h: float, v: float, d: float, extent, k: int, entry: bool) -> int:
+    """The first step after ``k`` at which the wheel at ``d`` has entered (``entry``) or left
+    the deck."""
+    bound = extent[0] if entry else extent[1]
+    guess = max(k + 1, int(np.floor(((d + bound) / v - t0) / h)))
+    step = guess
+    while step > k + 1 and _crossed(t0 + h * (step - 1), v, d, extent, entry):
+        step -= 1
+    while not _crossed(t0 + h * step, v, d, extent, entry):
+        step += 1
+    return step
+
+
+@jitable
+def _crossed(t: float, v: float, d: float, extent, entry: bool) -> bool:
+    return _entered(t, v, d, extent) if entry else _left(t, v, d, extent)
 
 
 @cache

@@ -18,14 +18,16 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..assembly import assemble
+from ..assembly.build import assemble_speeds
 from ..contracts import BatchInputs, BatchMaxima
 from ..errors import ModelError
 from ..results import bridge_coords
 from ..scenario import Scenario
 from ..solvers import EffectiveOperator, StateStream
 from ._batch_kernel import compiled_modal_batch_maxima, modal_batch_maxima
-from .fields import speeds_in_si, with_speed
+from .fields import speeds_in_si
+
+BATCH_SIZE = 32  # speeds advanced together with the numpy forcing
 
 
 def batch_obstacle(scenario: Scenario) -> str | None:
@@ -85,52 +87,54 @@ def batched_speed_summary(
     units) at once, without keeping histories; the same quantities as
     :func:`railvib.studies.sweep.case_summary` of one run per speed. The deck acceleration uses
     the modes up to ``cutoff_frequency`` (Hz). Sine-mode decks have their forcing evaluated in
-    the kernel (``closed_form=False``: the numpy forcing, as for every other deck)."""
+    the kernel, all speeds in one call (``closed_form=False``: the numpy forcing, as for every
+    other deck, in chunks of ``BATCH_SIZE`` speeds of similar run length)."""
     obstacle = batch_obstacle(scenario)
     if obstacle is not None:
         raise ModelError(f"this scenario cannot be batched over speed: {obstacle}")
     speeds = speeds_in_si(speeds)
-    streams = [StateStream(assemble(with_speed(scenario, v))) for v in speeds]
+    streams = [StateStream(system) for system in assemble_speeds(scenario, speeds)]
     base = streams[0].system
-    n, n_speeds, n_times = base.n_modes, len(streams), max(len(s) for s in streams)
-    alpha = streams[0].alpha
-    beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
     in_kernel = closed_form and sine_forcing_applies(base)
-    force = np.zeros((n_speeds, 0 if in_kernel else n_times, n))
-    times = np.zeros((n_speeds, n_times if in_kernel else 0))
-    h, n_steps = np.empty(n_speeds), np.empty(n_speeds, dtype=np.int64)
-    diagonal = np.empty((n_speeds, n))
-    for i, stream in enumerate(streams):
-        if in_kernel:
-            times[i, : len(stream)] = stream.times
-        else:
-            force[i, : len(stream)] = _forcing(stream.system, stream.times)
-        h[i], n_steps[i] = stream.time_step, stream.n_steps
-        w_c = (1 + alpha) * gamma * stream.time_step
-        w_k = (1 + alpha) * beta * stream.time_step**2
-        diagonal[i] = EffectiveOperator(stream.system, 1.0, w_c, w_k).diagonal
-    damping = base.residual_constants.bridge_damping
-    stiffness = base.residual_constants.bridge_stiffness
     shapes = base.structure.station_shapes(base.stations)
+    n = base.n_modes
     keep = np.ones(n) if cutoff_frequency is None else base.bridge.frequencies <= cutoff_frequency
-    maxima = BatchMaxima(*(np.empty((n_speeds, shapes.shape[0])) for _ in range(3)))
     sine = base.bridge.sine
+    constants = base.residual_constants
     none = np.zeros(0)
-    inputs = BatchInputs(
-        sine_forcing=in_kernel, force=force, times=times,
-        speed=np.array([s.system.speed for s in streams], dtype=float),
-        wheel_distance=np.asarray(base.wheel_distance, dtype=float),
+    shared = dict(
+        sine_forcing=in_kernel, wheel_distance=np.asarray(base.wheel_distance, dtype=float),
         wheel_load=np.asarray(base.wheel_load, dtype=float),
         wheel_lateral=np.asarray(base.wheel_lateral, dtype=float),
         deck_extent=np.asarray(base.structure.extent, dtype=float),
         wave_numbers=sine.wave_numbers if in_kernel else none,
         amplitudes=sine.amplitudes if in_kernel else none,
         per_lateral=sine.per_lateral if in_kernel else none,
-        damping=damping, stiffness=stiffness, diagonal=diagonal, time_step=h,
-        alpha=float(alpha), n_steps=n_steps, shapes=shapes, acceleration_shapes=shapes * keep,
+        damping=constants.bridge_damping, stiffness=constants.bridge_stiffness,
+        alpha=float(streams[0].alpha), shapes=shapes, acceleration_shapes=shapes * keep,
     )  # fmt: skip
+    diagonals = _diagonals(streams)
+    maxima = BatchMaxima(*(np.empty((len(streams), shapes.shape[0])) for _ in range(3)))
     kernel = compiled_modal_batch_maxima() if compiled else modal_batch_maxima
-    kernel(inputs, maxima)
+    lengths = np.array([len(stream) for stream in streams])
+    # numpy forcing: chunks of similar run length, so small, little-padded load arrays
+    order = np.argsort(lengths, kind="stable")
+    chunks = [order] if in_kernel else np.array_split(order, -(-order.size // BATCH_SIZE))
+    for chunk in chunks:
+        force = np.zeros((chunk.size, 0 if in_kernel else lengths[chunk].max(), n))
+        if not in_kernel:
+            for row, i in enumerate(chunk):
+                force[row, : lengths[i]] = _forcing(streams[i].system, streams[i].times)
+        part = BatchMaxima(*(np.empty((chunk.size, shapes.shape[0])) for _ in range(3)))
+        kernel(BatchInputs(
+            force=force, start_time=np.array([streams[i].times[0] for i in chunk]),
+            speed=np.array([streams[i].system.speed for i in chunk], dtype=float),
+            diagonal=np.array([diagonals[streams[i].time_step] for i in chunk]),
+            time_step=np.array([streams[i].time_step for i in chunk]),
+            n_steps=np.array([streams[i].n_steps for i in chunk], dtype=np.int64), **shared,
+        ), part)  # fmt: skip
+        for whole, values in zip(maxima, part, strict=True):
+            whole[chunk] = values
     deflection, static, acceleration = maxima
     dims = ("speed", "station")
     stations = {k: v for k, v in bridge_coords(base).items() if v[0] == "station"}
@@ -143,3 +147,16 @@ def batched_speed_summary(
         },
         coords=coords,
     )
+
+
+def _diagonals(streams: list[StateStream]) -> dict[float, np.ndarray]:
+    """The effective operator's diagonal 1 + (1+α)(γh 2ζω + βh²ω²) for each time step h of
+    ``streams`` (moving forces have no vehicle DOFs, so it depends on h alone)."""
+    out = {}
+    for stream in streams:
+        h, alpha = stream.time_step, stream.alpha
+        if h not in out:
+            beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
+            w_c, w_k = (1 + alpha) * gamma * h, (1 + alpha) * beta * h**2
+            out[h] = EffectiveOperator(stream.system, 1.0, w_c, w_k).diagonal
+    return out

@@ -29,8 +29,6 @@ from .batched import batch_obstacle, batched_speed_summary
 from .executors import ExecutorName, map_cases
 from .fields import speeds_in_si, with_field, with_speed, with_train
 
-BATCH_SIZE = 32  # speeds advanced together by the batched path
-
 
 @dataclass(frozen=True)
 class Case:
@@ -180,12 +178,7 @@ def run_case(
         warnings.warn(f"{case.label}: running the {len(si_speeds)} speeds one at a time, "
                       f"not batched: {obstacle}", RailvibWarning, stacklevel=2)  # fmt: skip
     if obstacle is None:
-        # chunks of similar speeds: similar run lengths, so small, little-padded load arrays
-        order = np.argsort(si_speeds)
-        chunks = [order[i : i + BATCH_SIZE] for i in range(0, order.size, BATCH_SIZE)]
-        parts = [batched_speed_summary(model, np.array(si_speeds)[c], cutoff_frequency)
-                 for c in chunks]  # fmt: skip
-        summary = xr.concat(parts, dim="speed").isel(speed=np.argsort(order))
+        summary = batched_speed_summary(model, si_speeds, cutoff_frequency)
     else:
         jobs = [(model, v, cutoff_frequency) for v in si_speeds]
         runs = list(map_cases(_one_speed, jobs, executor, workers))

@@ -111,6 +111,10 @@ def sweep(
     ] = "ballasted",
     resume: Annotated[bool, typer.Option("--resume", help="Reuse finished cases in OUT.")] = False,
     max_memory: Annotated[str | None, typer.Option("--max-memory", help=MAX_MEMORY_HELP)] = None,
+    plots: Annotated[
+        bool, typer.Option("--plots/--no-plots", help="Envelope plots and a run at the critical "
+                           "speed with its plots (--no-plots: the tables and sweep.nc only).")
+    ] = True,
 ) -> None:
     """Run every train at every value of the varied fields; write sweep.nc, summary.csv, plots.
 
@@ -121,7 +125,6 @@ def sweep(
     from .compile import compile_kernels
     from .io import check_output_dir, load_scenario, sweep_files
     from .post.assessment import bridge_checks, sweep_assessment, train_resonance_speeds
-    from .post.plotting import save_standard_plots, save_sweep_plots
     from .simulate import simulate
     from .studies import cases, expand_trains, parse_vary
     from .studies import sweep as run_sweep
@@ -176,19 +179,23 @@ def sweep(
     try:
         checks = sweep_assessment(summary, track=track)
         worst = checks.loc[checks.utilisation.idxmax()]
-        resonances = train_resonance_speeds(model, worst.train) if trains else None
+        resonances = train_resonance_speeds(model, worst.train) if trains and plots else None
         critical = model if not trains else with_train(model, worst.train)
         critical_run = simulate(
             critical.model_copy(update={"speed": worst.critical_speed_km_h / 3.6})
-        )
+        ) if plots else None  # fmt: skip
     except Exception as error:  # noqa: BLE001 - no foreign exception reaches a user
         _fail(error)
     try:
         store.write(summary, checks)
-        plots = save_sweep_plots(summary, out, limit=checks.limit_m_s2.iloc[0],
-                                 resonances=resonances,
-                                 resonance_train=worst.train if trains else None)  # fmt: skip
-        plots += save_standard_plots(critical_run, out, prefix="critical_")
+        figures = []
+        if plots:
+            from .post.plotting import save_standard_plots, save_sweep_plots
+
+            figures = save_sweep_plots(summary, out, limit=checks.limit_m_s2.iloc[0],
+                                       resonances=resonances,
+                                       resonance_train=worst.train if trains else None)
+            figures += save_standard_plots(critical_run, out, prefix="critical_")
     except OSError as error:
         _fail(OSError(f"cannot write the sweep to --out {str(out)!r}: {error.strerror or error}"))
     _print_table(console, "worst case per train (EN 1990 A2.4.4.2.1 peak deck acceleration)",
@@ -200,8 +207,7 @@ def sweep(
         console.print(escape(f"{check.clause}: {check.name}: {check.value:.4g} {check.unit} "
                              f"({'pass' if check.passed else 'outside'})"))  # fmt: skip
     written = [out / "sweep.nc", out / "summary.csv", out / "checks.csv"]
-    console.print(escape(f"wrote {', '.join(map(str, written))}, "
-                         + ", ".join(p.name for p in plots)))  # fmt: skip
+    console.print(escape(f"wrote {', '.join(map(str, written + [f.name for f in figures]))}"))
 
 
 @app.command()

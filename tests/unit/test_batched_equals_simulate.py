@@ -152,3 +152,65 @@ def test_vehicles_with_dofs_are_not_batched():
     with warnings.catch_warnings():
         warnings.simplefilter("error", RailvibWarning)
         rv.studies.sweep(scenario, {"speed": [20.0]})  # one speed: nothing to announce
+
+
+def test_windowed_sine_forcing_equals_the_numpy_forcing_and_one_by_one_runs():
+    """The kernel's forcing (issue 17): the wheels on the deck as one run by increasing
+    distance, updated only at the steps where a wheel enters or leaves (found from the closed
+    form, then by the exact test), sums rebuilt there, sines from phasors exact every 64 steps
+    and rotated in between. Reference: the numpy forcing Σ_w P_w φ_j(v t_k − d_w) over every
+    step (``closed_form=False``) to 1e-12 relative, and one-by-one ``simulate`` runs to 1e-9.
+    Cases that a sliding window could get wrong: forces given out of order, two at the same
+    position, an approach before the deck, a run cut by ``solver.duration`` with forces still
+    on the deck, a long free vibration (2 s, ~40 000 steps at 5 m/s: the phasor rotation's
+    round-off) and speeds whose steps land exactly on an entry."""
+    train = [{"type": "moving_force", "load": 120e3, "position": 7.3, "lateral": 0.4},
+             {"type": "moving_force", "load": 80e3, "position": 0.0},
+             {"type": "moving_force", "load": 95e3, "position": 7.3, "lateral": -0.6},
+             {"type": "moving_force", "load": 60e3, "position": 2.25}]  # fmt: skip
+    bridge = BRIDGES["thin_walled_beam"]
+    cases = [({"after_exit": 2.0, "approach": 3.0}, [5.0, 22.5, 64.0]),
+             ({"duration": 0.6, "approach": 1.0}, [20.0, 40.0])]  # fmt: skip
+    for solver, speeds in cases:
+        scenario = rv.Scenario(bridge=bridge, train=train, speed=speeds[0], solver=solver)
+        kernel = batched_speed_summary(scenario, speeds)
+        numpy = batched_speed_summary(scenario, speeds, closed_form=False)
+        for name in ("max_deflection", "dynamic_amplification", "max_deck_acceleration"):
+            np.testing.assert_allclose(kernel[name].values, numpy[name].values, rtol=1e-12,
+                                       atol=0, err_msg=f"{solver} {name}")  # fmt: skip
+        assert_batched_equals_one_by_one(scenario, speeds[1:])
+
+
+def test_speed_free_assembly_equals_assemble_at_each_speed():
+    """``assemble_speeds`` builds the speed-independent parts once per case and the rest per
+    speed by the same code as ``assemble``: every field of its systems equals that of
+    ``assemble`` of the scenario at that speed (provenance included), for a curved deck, whose
+    centrifugal loads depend on the speed, and a rough track (the rails span the run)."""
+    from dataclasses import fields
+
+    from railvib.assembly.build import assemble_speeds
+
+    scenario = rv.Scenario(bridge=BRIDGES["curved_beam"], speed=10.0, solver=SOLVER,
+                           train=[{"type": "moving_force", "load": 150e3},
+                                  {"type": "moving_force", "load": 90e3, "position": 4.0}],
+                           irregularity={"psd": "FRA-5", "seed": 3})  # fmt: skip
+    speeds = [12.0, 47.5]
+    for system, speed in zip(assemble_speeds(scenario, speeds), speeds, strict=True):
+        alone = rv.assemble(with_field(scenario, "speed", speed))
+        for field in fields(system):
+            mine, theirs = getattr(system, field.name), getattr(alone, field.name)
+            if field.name == "provenance":
+                assert dict(mine) == dict(theirs)
+            elif isinstance(mine, np.ndarray):
+                np.testing.assert_array_equal(mine, theirs, err_msg=field.name)
+            elif field.name in ("structure", "bridge", "rail_profiles", "rail_lateral_profiles",
+                                "vehicle_dofs", "rail", "curve"):
+                continue  # objects without equality: compared through what they produce
+            else:
+                assert mine == theirs, field.name
+        assert system.speed == speed and system.wheel_radial_load.any()
+        x = np.linspace(-5.0, 30.0, 7)
+        np.testing.assert_array_equal(system.rail_profiles[0].at(x),
+                                      alone.rail_profiles[0].at(x))
+        np.testing.assert_array_equal(system.structure.station_shapes(system.stations),
+                                      alone.structure.station_shapes(alone.stations))

@@ -75,3 +75,21 @@ def test_a_cold_kernel_cache_is_detected_and_announced(tmp_path, monkeypatch, ca
     index.parent.mkdir()
     index.touch()
     assert not _kernels.cache_is_cold()
+
+
+def test_sweep_without_plots_loads_neither_matplotlib_nor_scipy_stats(tmp_path):
+    """``railvib sweep --no-plots`` (issue 17) writes the tables and sweep.nc only, so it needs
+    neither matplotlib (~1 s of start-up) nor scipy.stats (study designs)."""
+    scenario = tmp_path / "bridge.yaml"
+    scenario.write_text(
+        "bridge: {type: simply_supported_beam, span: 20 m, bending_stiffness: 2.43e10,\n"
+        "         mass_per_length: 15 t/m, damping_ratio: 0.01, modes: 3}\n"
+        "train: HSLM-A1\nspeed: 200 km/h\nsolver: {after_exit: 0.2 s}\n"
+    )
+    out = tmp_path / "out"
+    modules = loaded_after(CLI, "sweep", str(scenario), "--vary", "speed=200,210km/h",
+                           "--no-plots", "--out", str(out))  # fmt: skip
+    assert "railvib.studies.batched" in modules
+    assert not heavy(modules, ("matplotlib", "scipy.stats"))
+    assert (out / "sweep.nc").is_file() and (out / "checks.csv").is_file()
+    assert not list(out.glob("*.png"))

@@ -147,18 +147,10 @@ class SpeedFreeParts:
     sweep over speed builds them once per case (:func:`assemble_speeds`)."""
 
     train: VehicleSubsystem
-    static_u: np.ndarray
     static_loads: np.ndarray
-    kind: np.ndarray
-    gaps: np.ndarray
-    contact: tuple[np.ndarray, np.ndarray, np.ndarray]  # law codes, rows, tangents
-    elements: tuple[np.ndarray, np.ndarray, np.ndarray]
     distance: np.ndarray
     deck: ModalBridge | None
-    stations: dict[str, Any]  # the CoupledSystem fields of the recording stations
-    rail: Any
-    curve: CurveTables
-    traction_row: np.ndarray
+    tables: dict[str, Any]  # the CoupledSystem fields of wheels, elements, stations, rails
 
 
 def speed_free_parts(scenario: Scenario) -> SpeedFreeParts:
@@ -173,25 +165,50 @@ def speed_free_parts(scenario: Scenario) -> SpeedFreeParts:
     gaps = np.array([0.0 if law is None else static_gap(law, n)
                      for law, n in zip(contact_laws, static_loads, strict=True)])  # fmt: skip
     element_deflection = np.array([e.row @ static_u for e in train.elements])
-    stations = {
+    contact_codes, contact_rows, contact_tangent = law_tables(contact_laws, gaps)
+    element_codes, element_rows, element_tangent = law_tables(
+        [e.law for e in train.elements], element_deflection
+    )
+    lateral = np.array([w.lateral for w in wheels], dtype=float)
+    n_dofs = len(train.dof_names)
+    tables = {
+        "vehicle_dofs": DofMap(train.dof_names),
+        "vehicle_mass": train.mass,
+        "vehicle_stiffness": train.stiffness,
+        "vehicle_gravity": train.gravity,
+        "wheel_names": [w.name for w in wheels],
+        "wheel_kind": kind.astype(np.int64),
+        "wheel_dof": np.array([-1 if w.dof is None else w.dof for w in wheels], dtype=np.int64),
+        "wheel_load": np.array([w.load for w in wheels], dtype=float),
+        "wheel_static_load": static_loads,
+        "vehicle_static_displacement": static_u + _wheel_sinking(wheels, gaps, len(static_u)),
+        "wheel_rail": np.array([_rail_index(y) for y in lateral], dtype=np.int64),
+        "wheel_lateral": lateral,
+        "contact_law": contact_codes,
+        "contact_parameters": contact_rows,
+        "contact_tangent": contact_tangent,
+        "element_names": [e.name for e in train.elements],
+        "element_rows": np.array([e.row for e in train.elements]).reshape(
+            len(train.elements), n_dofs
+        ),
+        "element_law": element_codes,
+        "element_parameters": element_rows,
+        "element_tangent": element_tangent,
+        "rail": rail_tables(train.rail_links, [w.name for w in wheels], scenario.creep,
+                            static_loads, n_dofs),
+        "curve": CurveTables.of(train.curve_loads, n_dofs),
+        "traction_row": (np.zeros(n_dofs) if scenario.traction is None
+                         else traction_row(train.coupling)),
         "stations": np.array(scenario.stations()),
         "station_spans": np.array(scenario.station_spans(), dtype=np.int64),
         "station_names": np.array(scenario.station_labels(), dtype=str),
         "span_bounds": tuple(scenario.span_bounds()),
         "rail_stations": np.array(scenario.rail_stations()),
-    }
+    }  # fmt: skip
     return SpeedFreeParts(
-        train=train, static_u=static_u, static_loads=static_loads, kind=kind, gaps=gaps,
-        contact=law_tables(contact_laws, gaps),
-        elements=law_tables([e.law for e in train.elements], element_deflection),
+        train=train, static_loads=static_loads,
         distance=np.array([w.offset for w in wheels], dtype=float),
-        deck=None if scenario.bridge is None else scenario.bridge.modal_basis(),
-        stations=stations,
-        rail=rail_tables(train.rail_links, [w.name for w in wheels], scenario.creep,
-                         static_loads, len(train.dof_names)),
-        curve=CurveTables.of(train.curve_loads, len(train.dof_names)),
-        traction_row=(np.zeros(len(train.dof_names)) if scenario.traction is None
-                      else traction_row(train.coupling)),
+        deck=None if scenario.bridge is None else scenario.bridge.modal_basis(), tables=tables,
     )  # fmt: skip
 
 
@@ -290,48 +307,19 @@ def system_at_speed(
         lateral_profiles = (rails.alignment(), rails.left_lateral, rails.right_lateral)
     else:
         profiles = (FlatProfile(),) * 3 if rails is None else (rails, rails, rails)
-    lateral = np.array([w.lateral for w in wheels], dtype=float)
-    contact_codes, contact_rows, contact_tangent = parts.contact
-    element_codes, element_rows, element_tangent = parts.elements
     return CoupledSystem(
         bridge=bridge,
         structure=structure,
-        vehicle_dofs=DofMap(train.dof_names),
-        vehicle_mass=train.mass,
         vehicle_damping=train.damping + scenario.speed * train.gyroscopic,  # spin: v G
-        vehicle_stiffness=train.stiffness,
-        vehicle_gravity=train.gravity,
-        wheel_names=[w.name for w in wheels],
         wheel_distance=distance,
-        wheel_kind=parts.kind.astype(np.int64),
-        wheel_dof=np.array([-1 if w.dof is None else w.dof for w in wheels], dtype=np.int64),
-        wheel_load=np.array([w.load for w in wheels], dtype=float),
-        wheel_static_load=static_loads,
-        vehicle_static_displacement=parts.static_u + _wheel_sinking(wheels, parts.gaps,
-                                                                    len(parts.static_u)),
-        wheel_rail=np.array([_rail_index(y) for y in lateral], dtype=np.int64),
-        wheel_lateral=lateral,
         wheel_radial_load=radial,
-        contact_law=contact_codes,
-        contact_parameters=contact_rows,
-        contact_tangent=contact_tangent,
-        element_names=[e.name for e in train.elements],
-        element_rows=np.array([e.row for e in train.elements]).reshape(
-            len(train.elements), len(train.dof_names)
-        ),
-        element_law=element_codes,
-        element_parameters=element_rows,
-        element_tangent=element_tangent,
-        rail=parts.rail,
-        curve=parts.curve,
         traction=scenario.traction,
-        traction_row=parts.traction_row,
         speed=scenario.speed,
-        **parts.stations,
         solver=scenario.solver,
         rail_profiles=profiles,
         rail_lateral_profiles=lateral_profiles,
         alignment=scenario.alignment,
         irregularity=scenario.irregularity,
         provenance=ScenarioProvenance(scenario),
-    )  # fmt: skip
+        **parts.tables,
+    )

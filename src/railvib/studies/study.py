@@ -36,7 +36,6 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import Field, field_validator, model_validator
-from scipy import stats
 
 from .._model import Model
 from ..errors import ModelError
@@ -111,6 +110,8 @@ class Normal(Model):
         return value
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
+        from scipy import stats  # on use: scipy.stats costs ~0.3 s of every sweep's start-up
+
         return stats.norm.ppf(u, _number(self.mean, "mean"), _number(self.std, "std"))
 
 
@@ -129,6 +130,8 @@ class LogNormal(Model):
         return value
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
+        from scipy import stats
+
         return stats.lognorm.ppf(u, self.log_std, scale=_number(self.median, "median"))
 
 
@@ -254,6 +257,8 @@ class FactorDesign(Model):
         seed = int(stream(self.seed, 0).generate_state(1)[0])
         problem = {"num_vars": k, "names": self.scalar_factors, "bounds": [[0.0, 1.0]] * k}
         if self.design == "latin_hypercube":
+            from scipy import stats
+
             return stats.qmc.LatinHypercube(k, seed=np.random.default_rng(seed)).random(
                 self.samples)
         if self.design == "sobol":

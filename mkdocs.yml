@@ -17,6 +17,7 @@ nav:
   - Conventions: conventions.md
   - Plots: plots.md
   - Studies: studies.md
+  - Performance: performance.md
   - Force laws: force_laws.md
   - Architecture: architecture.md
   - Theory:

@@ -6,11 +6,13 @@ modes advance together along one array axis. Each speed keeps exactly the time g
 its own one-speed run (``StateStream``), and the recursion is the same HHT-α/Newmark update in
 the same form as the general integrator (railvib._kernels.advance_block with no coupled wheels),
 so a batched sweep equals the one-by-one runs to round-off. Every speed is assembled by
-:func:`railvib.assemble` exactly as :func:`railvib.simulate` would (speed-dependent terms such
-as the centrifugal loads of a curved deck included), and the stations are read through the
-same ``structure.station_shapes``. The summary maxima are taken on the fly in a compiled kernel
-(:mod:`railvib.studies._batch_kernel`); no histories are kept. What cannot be batched is named
-by :func:`batch_obstacle`, and the sweep then runs one speed at a time (and says so).
+:func:`railvib.assembly.build.assemble_speeds`: the speed-independent parts (train, tables,
+modes, stations) once per case, the rest by the same code as :func:`railvib.assemble`
+(speed-dependent terms such as the centrifugal loads of a curved deck included), and the
+stations are read through the same ``structure.station_shapes``. The summary maxima are taken
+on the fly in a compiled kernel (:mod:`railvib.studies._batch_kernel`), all speeds of a case in
+one call; no histories are kept. What cannot be batched is named by :func:`batch_obstacle`,
+and the sweep then runs one speed at a time (and says so).
 """
 
 from __future__ import annotations

@@ -6,8 +6,9 @@ random speeds and every bridge type — simply supported, continuous (with torsi
 plate (off-centre track) and cable-stayed (component mode synthesis) — the
 batched summary (max deflection, dynamic amplification, max deck acceleration per station)
 equals ``case_summary(simulate(...))`` of each speed to 1e-9 relative. Both paths assemble
-every speed through ``assemble`` and read stations through ``structure.station_shapes``; the
-update is the same Newmark/HHT recursion, so only round-off may differ (observed ~1e-14).
+every speed through the same ``system_at_speed`` (``assemble``; ``assemble_speeds``) and read
+stations through ``structure.station_shapes``; the update is the same Newmark/HHT recursion,
+so only round-off may differ (observed ~1e-14).
 With a track or vehicles with DOFs the sweep must fall back to one-by-one runs and say so.
 
 The cases that failed before this change are kept as explicit regressions: a curved deck

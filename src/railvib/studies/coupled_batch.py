@@ -1,7 +1,8 @@
 """Batched speed sweeps of vehicles with DOFs (sprung masses, quarter cars, multibody trains).
 
-Every speed is its own run, assembled by :func:`railvib.assemble` and stepped by
-:class:`railvib.solvers.StateStream` exactly as :func:`railvib.simulate` would: the same
+Every speed is its own run, assembled (:func:`railvib.assembly.build.assemble_speeds`: what no
+speed changes built once) and stepped by :class:`railvib.solvers.StateStream` exactly as
+:func:`railvib.simulate` would: the same
 static start, time grid, constants and compiled kernel (``railvib._kernels.advance_block``).
 What differs is what is kept: :meth:`StateStream.fold_maxima` records no histories and folds
 the sweep's summary maxima (:class:`~railvib.contracts.RunMaxima`) in after every step, so a
@@ -20,13 +21,13 @@ import numpy as np
 import xarray as xr
 
 from ..assembly import CoupledSystem, assemble
-from ..assembly.build import train_subsystem
+from ..assembly.build import assemble_speeds
 from ..contracts import RunMaxima
 from ..errors import ModelError
 from ..results import bridge_coords, static_modal_displacement
 from ..scenario import Scenario
 from ..solvers import StateStream
-from .fields import speeds_in_si, with_speed
+from .fields import speeds_in_si
 
 
 def coupled_batch_obstacle(scenario: Scenario) -> str | None:
@@ -71,11 +72,8 @@ def run_maxima(stream: StateStream, cutoff_frequency: float | None) -> RunMaxima
     )  # fmt: skip
 
 
-def speed_maxima(scenario: Scenario, speed: float, cutoff_frequency: float | None = None,
-                 *, train=None) -> RunMaxima:  # fmt: skip
-    """The folded summary maxima of one speed's run. ``train``: ``train_subsystem(scenario)``
-    built ahead (it does not depend on the speed)."""
-    system = assemble(with_speed(scenario, speed), train=train)
+def speed_maxima(system: CoupledSystem, cutoff_frequency: float | None = None) -> RunMaxima:
+    """The folded summary maxima of the run of an assembled ``system`` (one speed)."""
     obstacle = system_obstacle(system)
     if obstacle is not None:
         raise ModelError(f"this scenario cannot take the batched coupled path: {obstacle}")
@@ -94,17 +92,17 @@ def coupled_speed_summary(scenario: Scenario, speeds, cutoff_frequency: float | 
     if obstacle is not None:
         raise ModelError(f"this scenario cannot take the batched coupled path: {obstacle}")
     speeds = speeds_in_si(speeds)
-    train = train_subsystem(scenario)
+    systems = assemble_speeds(scenario, speeds)
 
-    def one(v: float) -> RunMaxima:
-        return speed_maxima(scenario, v, cutoff_frequency, train=train)
+    def one(system: CoupledSystem) -> RunMaxima:
+        return speed_maxima(system, cutoff_frequency)
 
     if threads > 1:
         with ThreadPoolExecutor(max_workers=threads) as pool:
-            runs = list(pool.map(one, speeds))
+            runs = list(pool.map(one, systems))
     else:
-        runs = [one(v) for v in speeds]
-    system = assemble(scenario, train=train)
+        runs = [one(system) for system in systems]
+    system = systems[0]
 
     def stacked(name: str) -> np.ndarray:
         return np.stack([getattr(run, name) for run in runs])

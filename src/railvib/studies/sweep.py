@@ -34,8 +34,6 @@ from .coupled_batch import coupled_batch_obstacle, coupled_speed_summary
 from .executors import ExecutorName, check_executor, map_cases
 from .fields import speeds_in_si, with_field, with_speed, with_train
 
-BATCH_SIZE = 32  # speeds advanced together by the batched path
-
 
 @dataclass(frozen=True)
 class Case:
@@ -198,12 +196,7 @@ def run_case(
         warnings.warn(f"{case.label}: running the {len(si_speeds)} speeds one at a time, "
                       f"not batched: {obstacle}", RailvibWarning, stacklevel=2)  # fmt: skip
     if path == "forces":
-        # chunks of similar speeds: similar run lengths, so small, little-padded load arrays
-        order = np.argsort(si_speeds)
-        chunks = [order[i : i + BATCH_SIZE] for i in range(0, order.size, BATCH_SIZE)]
-        parts = [batched_speed_summary(model, np.array(si_speeds)[c], cutoff_frequency)
-                 for c in chunks]  # fmt: skip
-        summary = xr.concat(parts, dim="speed").isel(speed=np.argsort(order))
+        summary = batched_speed_summary(model, si_speeds, cutoff_frequency)
     elif path == "coupled":
         threads = (workers or os.cpu_count() or 1) if executor == "threads" else 1
         summary = coupled_speed_summary(model, si_speeds, cutoff_frequency, threads=threads)

@@ -50,8 +50,11 @@ def run(
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("railvib_out"),
     max_memory: Annotated[str | None, typer.Option("--max-memory", help=MAX_MEMORY_HELP)] = None,
 ) -> None:
-    """Simulate a scenario; print a summary; write results.nc, summary.csv and plots to OUT."""
-    from .io import check_output_dir, default_scenario, load_scenario, write_results, write_table
+    """Simulate a scenario; print a summary; write results.nc, summary.csv and plots to OUT.
+
+    The results stream into OUT/results.nc as the run goes (output.channels and
+    output.decimate of the scenario choose what is recorded)."""
+    from .io import check_output_dir, default_scenario, load_scenario, write_table
     from .post import run_table
     from .post.plotting import save_standard_plots
     from .simulate import simulate
@@ -64,8 +67,13 @@ def run(
         if max_memory is not None:
             model = with_field(model, "solver.max_memory", max_memory)
         console.print(f"running [bold]{escape(model.name)}[/] …")
-        with _first_run_status():
-            ds = simulate(model)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+            with _first_run_status():
+                ds = simulate(model, path=out / "results.nc")
+        except OSError as error:
+            raise OSError(f"cannot write results to --out {str(out)!r}: "
+                          f"{error.strerror or error}") from error  # fmt: skip
     except Exception as error:  # noqa: BLE001 - no foreign exception reaches a user
         _fail(error)
     table = run_table(ds)
@@ -76,8 +84,6 @@ def run(
                       escape(row.unit))  # fmt: skip
     console.print(shown)
     try:
-        out.mkdir(parents=True, exist_ok=True)
-        write_results(ds, out / "results.nc")
         write_table(table, out / "summary.csv")
         plots = save_standard_plots(ds, out)
     except OSError as error:

@@ -43,15 +43,16 @@ import warnings
 from datetime import UTC, datetime
 from functools import cache
 from importlib.metadata import version
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from .assembly import CoupledSystem
 from .assembly.system import FORCE
-from .errors import NumericalError
+from .errors import ModelError, NumericalError
 from .laws import LAWS
-from .post.energy import energy_balance
+from .post.energy import EnergyAccumulator, EnergyInputs
 from .solvers import StateStream
 
 __version__ = version("railvib")
@@ -95,13 +96,13 @@ def bridge_channels(
     q: np.ndarray,
     qd: np.ndarray,
     qdd: np.ndarray,
-    q_static: np.ndarray,
+    q_static: np.ndarray | None,
     station_shapes: np.ndarray,
     lead: tuple[str, ...] = ("time",),
 ) -> dict[str, tuple]:
     """The bridge data variables from modal histories whose last axis is the mode and whose
     leading axes are named ``lead`` (``("time",)`` for one run, ``("speed", "time")`` for a
-    batched sweep)."""
+    batched sweep); without ``q_static`` no ``bridge_static_displacement``."""
     at_stations = (*lead, "station")
     modal = (*lead, "mode")
 
@@ -114,11 +115,11 @@ def bridge_channels(
         "bridge_displacement": (at_stations, stations(q), {"units": "m"}),
         "bridge_velocity": (at_stations, stations(qd), {"units": "m/s"}),
         "bridge_acceleration": (at_stations, stations(qdd), {"units": "m/s^2"}),
-        "bridge_static_displacement": (at_stations, stations(q_static), {"units": "m"}),
         "bridge_modal_displacement": (modal, q, {"units": "m kg^0.5 (mass-normalised)"}),
         "bridge_modal_acceleration": (modal, qdd, {"units": "m/s^2 kg^0.5 (mass-normalised)"}),
         "station_shape": (("station", "mode"), station_shapes, {"units": "kg^-0.5"}),
-    }
+    } | ({} if q_static is None else {
+        "bridge_static_displacement": (at_stations, stations(q_static), {"units": "m"})})
 
 
 def element_channels(system: CoupledSystem, force: np.ndarray,
@@ -201,16 +202,24 @@ def deck_shape_channels(system: CoupledSystem, points: int = 201) -> tuple[dict,
             {"deck_x": ("deck_x", grid, {"units": "m"})})  # fmt: skip
 
 
+SHAPE_BYTES = 64 * 2**20
+"""Bytes of mode-shape values evaluated at once for the static response (bounds the memory)."""
+
+
 def static_modal_displacement(
     system: CoupledSystem, positions: np.ndarray, loads: np.ndarray
 ) -> np.ndarray:
     """q_s = −Ω⁻² Σ_w φ(x_w) N_w: static modal response to wheel loads at ``positions``
-    (array ``(..., wheels)``), same modes as the dynamic run."""
+    (array ``(time, wheels)``), same modes as the dynamic run; ``SHAPE_BYTES`` of shapes at a
+    time."""
     n = system.n_modes
-    lateral = system.lateral_of(positions).ravel()
-    phi = system.bridge.displacement_shapes(positions.ravel(), lateral)
-    phi = phi.reshape(positions.shape + (n,))
-    return -np.einsum("...wj,w->...j", phi, loads) / system.bridge.circular_frequencies**2
+    out = np.empty((positions.shape[0], n))
+    rows = max(1, SHAPE_BYTES // (8 * 4 * max(positions.shape[1], 1) * max(n, 1)))
+    for start in range(0, positions.shape[0], rows):
+        x = positions[start : start + rows]
+        phi = system.bridge.displacement_shapes(x.ravel(), system.lateral_of(x).ravel())
+        out[start : start + rows] = np.einsum("twj,w->tj", phi.reshape(x.shape + (n,)), loads)
+    return -out / system.bridge.circular_frequencies**2
 
 
 def rail_channels(system: CoupledSystem, stacked) -> tuple[dict[str, tuple], dict[str, tuple]]:
@@ -270,8 +279,8 @@ _NOT_APPLICABLE_NAN = {"sleeper_displacement", "sleeper_displacement_per_rail"}
 """Structure channels where NaN means "not applicable" (a rail seat without a sleeper)."""
 
 
-def _check_finite(data: dict[str, tuple], times: np.ndarray, system: CoupledSystem,
-                  skip: set[str]) -> None:  # fmt: skip
+def _check_finite(data: dict[str, tuple], times: np.ndarray, steps: np.ndarray,
+                  system: CoupledSystem, skip: set[str]) -> None:  # fmt: skip
     """NumericalError at the first non-finite value of a (time, …) channel, naming the time,
     step and the DOF, wheel, station or element (docs/conventions.md, errors). Law channels
     (``skip``) and sleeper channels hold NaN by convention where they do not apply."""
@@ -285,62 +294,64 @@ def _check_finite(data: dict[str, tuple], times: np.ndarray, system: CoupledSyst
         if values.dtype.kind != "f" or np.isfinite(values).all():
             continue
         where = np.argwhere(~np.isfinite(values))[0]
-        step = int(where[0])
+        step = int(steps[where[0]])
         labels = [
             str(names[d][i]) if d in names and i < len(names[d]) else f"{d} {i}"
             for d, i in zip(dims[1:], where[1:], strict=False)
         ]
         label = ", ".join(labels) or None
-        raise NumericalError(f"non-finite {channel} in the results", time=float(times[step]),
-                             step=step, dof=label)  # fmt: skip
+        raise NumericalError(f"non-finite {channel} in the results",
+                             time=float(times[where[0]]), step=step, dof=label)  # fmt: skip
 
 
-def record(stream: StateStream) -> xr.Dataset:
-    """Collect the states of a run into a Dataset of named channels."""
-    system = stream.system
-    structure = system.structure
-    n = system.n_modes
-    station_shapes = structure.station_shapes(system.stations)
-    blocks = list(stream.blocks())
+BLOCK_FIELDS = ("displacement", "velocity", "acceleration", "vehicle_displacement",
+                "vehicle_velocity", "vehicle_acceleration", "contact_force", "element_force",
+                "element_deflection", "rail_force", "rail_creepage", "rail_shift", "flange_force",
+                "wheel_position", "wheel_irregularity")  # fmt: skip
+"""The :class:`~railvib.solvers.StateBlock` arrays the channels are made of."""
 
-    def stacked(name: str) -> np.ndarray:
-        return np.concatenate([getattr(b, name) for b in blocks])
 
-    q, qd, qdd = (stacked(name)[:, :n] for name in ("displacement", "velocity", "acceleration"))
-    force, positions = stacked("contact_force"), stacked("wheel_position")
-    q_static = static_modal_displacement(system, positions, force[0])  # starts at rest off-deck
+def block_channels(system: CoupledSystem, block: dict[str, np.ndarray], station_shapes,
+                   static_loads: np.ndarray | None) -> tuple[dict, set[str]]:  # fmt: skip
+    """(channels, law channels) of consecutive samples ``block`` (:data:`BLOCK_FIELDS`, leading
+    time axis): every channel of the module docstring the system has but ``deck_shape``;
+    ``bridge_static_displacement`` only with ``static_loads`` (the wheel loads of the first
+    sample: the train starts at rest off the deck)."""
+    structure, n = system.structure, system.n_modes
+    q, qd, qdd = (block[name][:, :n] for name in ("displacement", "velocity", "acceleration"))
+    force, positions = block["contact_force"], block["wheel_position"]
+    q_static = (None if static_loads is None
+                else static_modal_displacement(system, positions, static_loads))  # fmt: skip
     time_dof, time_wheel = ("time", "vehicle_dof"), ("time", "wheel")
-    modal = ("time", "mode")
     data = bridge_channels(q, qd, qdd, q_static, station_shapes) | {
-        "bridge_modal_velocity": (modal, qd, {"units": "m/s kg^0.5 (mass-normalised)"}),
-        "vehicle_displacement": (time_dof, stacked("vehicle_displacement"), {"units": "m or rad"}),
-        "vehicle_velocity": (time_dof, stacked("vehicle_velocity"), {"units": "m/s or rad/s"}),
-        "vehicle_acceleration": (
-            time_dof,
-            stacked("vehicle_acceleration"),
-            {"units": "m/s^2 or rad/s^2"},
-        ),  # fmt: skip
+        "bridge_modal_velocity": (("time", "mode"), qd,
+                                  {"units": "m/s kg^0.5 (mass-normalised)"}),
+        "vehicle_displacement": (time_dof, block["vehicle_displacement"], {"units": "m or rad"}),
+        "vehicle_velocity": (time_dof, block["vehicle_velocity"], {"units": "m/s or rad/s"}),
+        "vehicle_acceleration": (time_dof, block["vehicle_acceleration"],
+                                 {"units": "m/s^2 or rad/s^2"}),
         "contact_force": (time_wheel, force, {"units": "N"}),
         "wheel_position": (time_wheel, positions, {"units": "m"}),
-        "wheel_irregularity": (time_wheel, stacked("wheel_irregularity"), {"units": "m"}),
-        "contact_loss": (
-            time_wheel,
-            (force <= 0.0) & (system.wheel_kind != FORCE)[None, :],
-            {"description": "the wheel has left (Hertz) or would leave the rail"},
-        ),
+        "wheel_irregularity": (time_wheel, block["wheel_irregularity"], {"units": "m"}),
+        "contact_loss": (time_wheel, contact_loss(system, force),
+                         {"description": "the wheel has left (Hertz) or would leave the rail"}),
     }  # fmt: skip
-    warn_longitudinal_drift(system, stacked("vehicle_displacement"))
-    elements = element_channels(system, stacked("element_force"), stacked("element_deflection"))
+    elements = element_channels(system, block["element_force"], block["element_deflection"])
     data |= elements
-    law_channels = set(elements) - {"element_force", "element_deflection"}  # NaN where absent
     data |= structure.channels(q, qd, system.stations, system.rail_stations)
-    rails, rail_coords = rail_channels(system, stacked)
-    data |= rails | lateral_channels(system, q, qdd, positions)
-    deck, deck_coords = deck_shape_channels(system)
-    data |= deck
-    _check_finite(data, stream.times, system, skip=law_channels)
+    data |= rail_channels(system, block.__getitem__)[0] | lateral_channels(system, q, qdd,
+                                                                           positions)
+    return data, set(elements) - {"element_force", "element_deflection"}
+
+
+def contact_loss(system: CoupledSystem, force: np.ndarray) -> np.ndarray:
+    """(time, wheel) bool: a wheel with a DOF whose contact force is ≤ 0."""
+    return (force <= 0.0) & (system.wheel_kind != FORCE)[None, :]
+
+
+def run_coords(system: CoupledSystem) -> dict[str, tuple]:
+    """The coordinates of a run's channels but ``time``."""
     coords = bridge_coords(system) | {
-        "time": ("time", stream.times, {"units": "s"}),
         "vehicle_dof": ("vehicle_dof", np.array(system.vehicle_dofs.names, dtype=str)),
         "wheel": ("wheel", np.array(system.wheel_names, dtype=str)),
     }
@@ -349,10 +360,100 @@ def record(stream: StateStream) -> xr.Dataset:
     couplings = coupling_names(system)
     if couplings:
         coords["coupling"] = ("coupling", np.array(couplings, dtype=str))
-    coords |= structure.coords(system.rail_stations) | rail_coords | deck_coords
-    attrs = provenance(stream) | {"contact_loss_steps": int(data["contact_loss"][1].sum())}
-    ds = xr.Dataset(data, coords=coords, attrs=attrs)
-    balance = energy_balance(ds, system)
-    ds.attrs |= {"energy_scale": balance.attrs["energy_scale"],
-                 "energy_residual": balance.attrs["residual_relative"]}  # fmt: skip
-    return ds
+    return (coords | system.structure.coords(system.rail_stations)
+            | rail_channels(system, _no_samples(system))[1] | deck_shape_channels(system)[1])
+
+
+def _no_samples(system: CoupledSystem):
+    """A ``stacked`` for :func:`rail_channels` with no samples (only its coordinates count)."""
+    links = system.rail.size
+    shapes = {"rail_force": (0, links, 3), "rail_creepage": (0, links, 3),
+              "rail_shift": (0, links), "flange_force": (0, links),
+              "contact_force": (0, len(system.wheel_names))}  # fmt: skip
+    return lambda name: np.zeros(shapes[name])
+
+
+def _selected(data: dict[str, tuple], channels: list[str] | None) -> dict[str, tuple]:
+    """The time channels of ``channels`` (all without it) and the time-independent variables
+    that share a dimension other than ``time`` with one of them (or are named)."""
+    timed = {k: v for k, v in data.items() if v[0][:1] == ("time",)
+             and (channels is None or k in channels)}  # fmt: skip
+    dims = {d for v in timed.values() for d in v[0][1:]}
+    fixed = {k: v for k, v in data.items() if v[0][:1] != ("time",)
+             and (k in (channels or ()) or channels is None or dims & set(v[0]))}  # fmt: skip
+    return timed | fixed
+
+
+def _template(system: CoupledSystem, data: dict[str, tuple], times: np.ndarray,
+              channels: list[str] | None) -> xr.Dataset:
+    """The result's layout (:mod:`railvib.io.result_sinks`) from the first recorded samples'
+    channels ``data``, with the coordinates of the recorded dimensions; a name of
+    ``channels`` the run does not have raises :class:`ModelError` listing the ones it has."""
+    data = data | deck_shape_channels(system)[0]
+    absent = [name for name in channels or () if name not in data]
+    if absent:
+        raise ModelError(f"output.channels: {', '.join(map(repr, absent))} not recorded by this "
+                         f"run's model; it has: {', '.join(data)}",
+                         title="unknown channel")  # fmt: skip
+    data = _selected(data, channels)
+    dims = {d for v in data.values() for d in v[0]}
+    coords = {k: v for k, v in run_coords(system).items() if v[0] in dims}
+    coords["time"] = ("time", times, {"units": "s"})
+    return xr.Dataset(data, coords=coords)
+
+
+def record(stream: StateStream, channels: list[str] | None = None, decimate: int = 1,
+           path: str | Path | None = None) -> xr.Dataset:  # fmt: skip
+    """Collect the states of a run into a Dataset of named channels, one block of states at a
+    time: the working set is a block and a fixed budget of mode shapes, whatever the run's
+    length. ``channels`` records those channels only (default: all the model has, module
+    docstring); ``decimate`` keeps every k-th step (steps 0, k, 2k …; peaks of a decimated
+    history are those of its samples). With ``path`` the samples stream into that netCDF file
+    and the Dataset returned is opened from it (lazily); else it holds them in memory.
+
+    The energy balance (attrs ``energy_scale``, ``energy_residual``), the contact-loss count
+    (``contact_loss_steps``) and the longitudinal-drift warning use every step, whatever is
+    recorded."""
+    from .io.result_sinks import FileSink, MemorySink
+
+    if int(decimate) != decimate or decimate < 1:
+        raise ModelError(f"output.decimate = {decimate!r}; expected an integer ≥ 1")
+    system, decimate = stream.system, int(decimate)
+    station_shapes = system.structure.station_shapes(system.stations)
+    wants_static = channels is None or "bridge_static_displacement" in channels
+    energy, sink, loads = EnergyAccumulator(system), None, None
+    losses, drift = 0, np.zeros(len(system.vehicle_dofs))
+    n_time = (len(stream.times) - 1) // decimate + 1
+    written = 0
+    try:
+        for block in stream.blocks():
+            if loads is None:
+                loads = block.contact_force[0].copy()
+            energy.add(EnergyInputs.of_block(block, system.n_modes))
+            losses += int(contact_loss(system, block.contact_force).sum())
+            drift = np.maximum(drift, np.abs(block.vehicle_displacement).max(axis=0))
+            steps = block.first_step + np.arange(block.time.size)
+            rows = np.flatnonzero(steps % decimate == 0)
+            if not rows.size:
+                continue
+            fields = {name: getattr(block, name)[rows] for name in BLOCK_FIELDS}
+            data, laws = block_channels(system, fields, station_shapes,
+                                        loads if wants_static else None)  # fmt: skip
+            _check_finite(data, block.time[rows], steps[rows], system, skip=laws)
+            if sink is None:
+                template = _template(system, data, block.time[rows], channels)
+                sink = (MemorySink(template, n_time) if path is None
+                        else FileSink(path, template, n_time))  # fmt: skip
+            timed = [name for name in sink.timed if name != "time"]
+            sink.write(written, {"time": block.time[rows]} | {k: data[k][1] for k in timed})
+            written += rows.size
+        warn_longitudinal_drift(system, drift[None])
+        energy.finish()
+        attrs = provenance(stream) | {
+            "contact_loss_steps": losses, "decimate": decimate,
+            "energy_scale": energy.scale, "energy_residual": energy.residual_relative}
+        return sink.finish(attrs)
+    except BaseException:
+        if sink is not None:
+            sink.abort()
+        raise

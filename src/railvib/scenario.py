@@ -127,6 +127,28 @@ class OutputSettings(Model):
         description="positions along the track for rail outputs (with a track model); "
         "default: the bridge stations, or x = 0 without a bridge",
     )
+    channels: list[str] | None = Field(
+        None, min_length=1,
+        description="channels to record (railvib.channels.CHANNELS); default: every channel "
+        "of the run's model. Time-independent shapes come with the channels that use them",
+    )
+    decimate: int = Field(
+        1, ge=1,
+        description="record every k-th step (the time coordinate follows); peaks of a "
+        "decimated history are those of its samples. The energy balance uses every step",
+    )  # fmt: skip
+
+    @field_validator("channels")
+    @classmethod
+    def _known_channels(cls, names: list[str] | None) -> list[str] | None:
+        from .channels import unknown_channels
+
+        problems = unknown_channels(names or [])
+        if problems:
+            raise ValueError(problems[0])
+        if names is not None and len(set(names)) < len(names):
+            raise ValueError(f"names a channel twice: {names}")
+        return names
 
 
 def _train_schema(schema: dict) -> None:

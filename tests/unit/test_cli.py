@@ -371,7 +371,7 @@ def test_run_max_memory_sets_the_solver_field(tmp_path, monkeypatch):
     _max_memory_field()
     seen = []
 
-    def capture(scenario):
+    def capture(scenario, **_):
         seen.append(scenario)
         raise rv.ModelError("stop here")
 

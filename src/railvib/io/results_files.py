@@ -50,15 +50,21 @@ def write_table(frame: pd.DataFrame, path: str | Path) -> Path:
     return path
 
 
-def write_results(ds: xr.Dataset, path: str | Path) -> Path:
-    """Write a results Dataset to netCDF (string coordinates stored as variable-length text)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+def netcdf_ready(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` with its string coordinates as text arrays (stored as variable-length text)."""
     out = ds.copy()
     for name in ("vehicle_dof", "wheel"):
         if name in out.coords:
             out = out.assign_coords({name: out[name].astype(str)})
-    out.to_netcdf(path, engine="h5netcdf")
+    return out
+
+
+def write_results(ds: xr.Dataset, path: str | Path) -> Path:
+    """Write a results Dataset to netCDF (string coordinates stored as variable-length text).
+    A run can stream into the file instead: ``railvib.simulate(scenario, path=...)``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    netcdf_ready(ds).to_netcdf(path, engine="h5netcdf")
     return path
 
 

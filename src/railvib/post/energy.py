@@ -30,22 +30,32 @@ deflects) its velocity jumps by v Δ(slope) and its kinetic energy by ½ m v² �
 force doing the work (an impact the rigid contact does not resolve), which R shows. R's scale
 is the largest magnitude any term reaches, at least ``SCALE_FLOOR`` times the static strain and
 gravity energies (a run where nothing moves).
+
+The terms are sums over the steps, so :class:`EnergyAccumulator` books them window by window
+(``CHUNK`` samples, each window starting from the last sample of the one before): a run is
+balanced while it streams (:func:`railvib.record`), in a working set bounded independently of
+its length, with the same windows whether the samples come from the integrator's blocks or from
+a recorded Dataset.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 import xarray as xr
 
+from ..errors import ModelError
 from ..laws import LAWS
 
 if TYPE_CHECKING:
     from ..assembly import CoupledSystem
 
 CHUNK = 2048
-"""Samples per evaluation of the mode shapes at the wheels (bounds the memory)."""
+"""Samples per window of the balance (the windows' edges do not depend on how samples arrive)."""
+
+SHAPE_BYTES = 64 * 2**20
+"""Bytes of mode-shape values at the wheels evaluated at once (bounds the working set)."""
 
 SCALE_FLOOR = 1e-9
 """The energy scale is at least this fraction of the static strain and gravity energies."""
@@ -54,6 +64,57 @@ STORED = ("vehicle_kinetic", "suspension_elastic", "structure_energy")
 DISSIPATED = ("suspension_dissipation", "structure_dissipation", "element_work", "contact_work")
 INPUTS = ("gravity_work", "vehicle_load_work", "modal_load_work", "moving_contact_work",
           "moving_force_work", "rail_link_work", "circulatory_work")  # fmt: skip
+
+
+class EnergyInputs(NamedTuple):
+    """The samples the balance needs, arrays with a leading time axis."""
+
+    time: np.ndarray
+    u: np.ndarray  # vehicle displacement (t, n_v)
+    ud: np.ndarray
+    force: np.ndarray  # contact force (t, W)
+    q: np.ndarray  # modal displacement (t, n)
+    qd: np.ndarray
+    rail_force: np.ndarray  # (t, L, 3) of the tangential links: F_x, F_y, M_z
+    element_force: np.ndarray  # (t, E)
+    element_deflection: np.ndarray
+
+    @classmethod
+    def of_block(cls, block, n_modes: int) -> EnergyInputs:
+        """From an integrator's :class:`~railvib.solvers.StateBlock`."""
+        return cls(block.time, block.vehicle_displacement, block.vehicle_velocity,
+                   block.contact_force, block.displacement[:, :n_modes],
+                   block.velocity[:, :n_modes], block.rail_force, block.element_force,
+                   block.element_deflection)  # fmt: skip
+
+    @classmethod
+    def of_dataset(cls, ds: xr.Dataset, system: CoupledSystem, part: slice) -> EnergyInputs:
+        """From the samples ``part`` of a recorded run (the channels :func:`needed_channels`)."""
+        at = ds.isel(time=part)
+        t = at.time.values
+        zeros = np.zeros((t.size, 0))
+        q = at.bridge_modal_displacement.values if system.n_modes else zeros
+        qd = at.bridge_modal_velocity.values if system.n_modes else zeros
+        rail = np.zeros((t.size, 0, 3))
+        if system.rail.size:
+            rail = np.stack([at.creep_force.sel(direction="longitudinal").values,
+                             at.contact_force_lateral.values, at.creep_moment.values], axis=-1)
+        elements = ((at.element_force.values, at.element_deflection.values)
+                    if system.element_names else (zeros, zeros))  # fmt: skip
+        return cls(t, at.vehicle_displacement.values, at.vehicle_velocity.values,
+                   at.contact_force.values, q, qd, rail, *elements)  # fmt: skip
+
+
+def needed_channels(system: CoupledSystem) -> list[str]:
+    """The channels :func:`energy_balance` reads from a run of ``system``."""
+    names = ["vehicle_displacement", "vehicle_velocity", "contact_force"]
+    if system.n_modes:
+        names += ["bridge_modal_displacement", "bridge_modal_velocity"]
+    if system.rail.size:
+        names += ["creep_force", "contact_force_lateral", "creep_moment"]
+    if system.element_names:
+        names += ["element_force", "element_deflection"]
+    return names
 
 
 def step_work(force: np.ndarray, displacement: np.ndarray) -> np.ndarray:
@@ -94,10 +155,10 @@ def element_recoverable(system: CoupledSystem, e: int, force: np.ndarray,
 
 def _at_wheels(system: CoupledSystem, times: np.ndarray, force: np.ndarray,
                lateral_force: np.ndarray | None, q: np.ndarray):  # fmt: skip
-    """Chunk by chunk over time: the rail height under the wheels φᵀq + r (time, wheel), the
-    generalised forces of the contact forces on the modes −Φ(x)ᵀN per wheel kind (time, mode),
-    of the tangential links' lateral forces, of the prescribed modal loads, and the prescribed
-    vehicle loads."""
+    """Part by part over time (``SHAPE_BYTES`` of shapes at a time): the rail height under the
+    wheels φᵀq + r (time, wheel), the generalised forces of the contact forces on the modes
+    −Φ(x)ᵀN per wheel kind (time, mode), of the tangential links' lateral forces, of the
+    prescribed modal loads, and the prescribed vehicle loads."""
     from ..assembly.system import FORCE
 
     n = system.n_modes
@@ -106,8 +167,9 @@ def _at_wheels(system: CoupledSystem, times: np.ndarray, force: np.ndarray,
     rail_modes, modal_load = np.zeros(q.shape), np.zeros(q.shape)
     vehicle_load = np.zeros((times.size, len(system.vehicle_dofs)))
     is_force = system.wheel_kind == FORCE
-    for start in range(0, times.size, CHUNK):
-        part = slice(start, start + CHUNK)
+    rows = max(1, SHAPE_BYTES // (8 * 6 * max(force.shape[1], 1) * max(n, 1)))
+    for start in range(0, times.size, rows):
+        part = slice(start, start + rows)
         points = system.wheel_points_block(times[part])
         phi = points.phi  # (t, W, n)
         rail[part] = np.einsum("twj,tj->tw", phi, q[part]) + points.profile
@@ -122,14 +184,15 @@ def _at_wheels(system: CoupledSystem, times: np.ndarray, force: np.ndarray,
     return rail, on_modes, rail_modes, modal_load, vehicle_load
 
 
-def energy_balance(ds: xr.Dataset, system: CoupledSystem) -> xr.Dataset:
-    """The terms of the module docstring over ``time`` for a run ``ds`` of ``system`` (one
-    :func:`railvib.record` Dataset), with ``residual`` and the attrs ``energy_scale`` (J) and
-    ``residual_relative`` (max |R| / scale)."""
+def window_terms(system: CoupledSystem, w: EnergyInputs) -> tuple[dict[str, np.ndarray],
+                                                                  np.ndarray]:  # fmt: skip
+    """(terms, gap): every term of the module docstring over the samples of ``w``, counted
+    from its first sample (the terms of ``STORED + DISSIPATED + INPUTS``, the contact work on
+    the vehicle and on the structure, and ``element_work_each`` (time, element)), and the
+    contact-law wheels' gaps (time, wheel) for their recoverable energy."""
     from ..assembly.system import CONTACT, FORCE
 
-    time = ds.time.values
-    u, ud = ds.vehicle_displacement.values, ds.vehicle_velocity.values
+    u, ud, q, qd, force = w.u, w.ud, w.q, w.qd, w.force
     mass, damping = system.vehicle_mass, system.vehicle_damping
     stiffness = 0.5 * (system.vehicle_stiffness + system.vehicle_stiffness.T)
     skew = system.vehicle_stiffness - stiffness
@@ -142,11 +205,8 @@ def energy_balance(ds: xr.Dataset, system: CoupledSystem) -> xr.Dataset:
         "gravity_work": (u - u[0]) @ system.vehicle_gravity,
         "circulatory_work": -step_work(u @ skew.T, u),  # a non-symmetric K's skew part
     }
-    force = ds.contact_force.values
-    q = ds.bridge_modal_displacement.values if system.n_modes else np.zeros((time.size, 0))
-    qd = ds.bridge_modal_velocity.values if system.n_modes else q
-    lateral = ds.contact_force_lateral.values if system.rail.size else None
-    rail, on_modes, rail_modes, modal_load, vehicle_load = _at_wheels(system, time, force,
+    lateral = w.rail_force[..., 1] if system.rail.size else None
+    rail, on_modes, rail_modes, modal_load, vehicle_load = _at_wheels(system, w.time, force,
                                                                       lateral, q)  # fmt: skip
     terms["vehicle_load_work"] = step_work(vehicle_load, u)
     omega, zeta = system.bridge.circular_frequencies, system.bridge.damping_ratios
@@ -156,45 +216,143 @@ def energy_balance(ds: xr.Dataset, system: CoupledSystem) -> xr.Dataset:
     terms["modal_load_work"] = step_work(modal_load, q)
     terms["moving_force_work"] = step_work(on_modes[0], q)
     has_dof = np.flatnonzero(system.wheel_kind != FORCE)
-    wheel_u = u[:, system.wheel_dof[has_dof]]
     n_on = force[:, has_dof]
-    contact_vehicle = step_work(n_on, wheel_u)
-    contact_structure = step_work(on_modes[1], q)
+    terms["contact_work_on_vehicle"] = step_work(n_on, u[:, system.wheel_dof[has_dof]])
+    terms["contact_work_on_structure"] = step_work(on_modes[1], q)
     contact = np.flatnonzero(system.wheel_kind == CONTACT)
     gap = u[:, system.wheel_dof[contact]] - rail[:, contact]
     terms["contact_work"] = step_work(-force[:, contact], gap)
-    terms["moving_contact_work"] = step_work(n_on, rail[:, has_dof]) + contact_structure
-    terms["rail_link_work"] = np.zeros(time.size)
+    terms["moving_contact_work"] = (step_work(n_on, rail[:, has_dof])
+                                    + terms["contact_work_on_structure"])  # fmt: skip
+    terms["rail_link_work"] = np.zeros(w.time.size)
     if lateral is not None:
-        generalised = np.stack([ds.creep_force.sel(direction="longitudinal").values, lateral,
-                                ds.creep_moment.values], axis=-1)  # (t, L, 3) fmt: skip
         rows = system.rail.rows
-        on_vehicle = generalised.reshape(time.size, -1) @ rows.reshape(-1, rows.shape[-1])
+        on_vehicle = w.rail_force.reshape(w.time.size, -1) @ rows.reshape(-1, rows.shape[-1])
         terms["rail_link_work"] = step_work(on_vehicle, u) + step_work(rail_modes, q)
-    data = {name: ("time", values, {"units": "J"}) for name, values in terms.items()}
-    data["contact_work_on_vehicle"] = ("time", contact_vehicle, {"units": "J"})
-    data["contact_work_on_structure"] = ("time", contact_structure, {"units": "J"})
-    data["contact_recoverable"] = ("time", sum(
-        (recoverable_energy(system.contact_law[w], system.contact_parameters, w, gap[:, i])
-         for i, w in enumerate(contact)), np.zeros(time.size)), {"units": "J"})  # fmt: skip
-    if system.element_names:
-        rows = ds.element_deflection.values
-        work = np.stack([step_work(ds.element_force.values[:, e], rows[:, e])
-                         for e in range(rows.shape[1])], axis=1)  # fmt: skip
-        recoverable = np.stack([element_recoverable(system, e, ds.element_force.values[:, e],
-                                                    rows[:, e])
-                                for e in range(rows.shape[1])], axis=1)  # fmt: skip
-        data["element_work_each"] = (("time", "element"), work, {"units": "J"})
-        data["element_recoverable"] = (("time", "element"), recoverable, {"units": "J"})
-        data["element_work"] = ("time", work.sum(axis=1), {"units": "J"})
-    else:
-        data["element_work"] = ("time", np.zeros(time.size), {"units": "J"})
-    out = xr.Dataset(data, coords={"time": time} | (
-        {"element": ds.element.values} if system.element_names else {}))  # fmt: skip
-    residual = (sum(out[n] for n in STORED + DISSIPATED) - sum(out[n] for n in INPUTS))
-    static = SCALE_FLOOR * (abs(float(elastic[0])) + abs(float(u[0] @ system.vehicle_gravity)))
-    scale = max([float(abs(out[n]).max()) for n in STORED + DISSIPATED + INPUTS] + [static])
-    out["residual"] = residual.assign_attrs(units="J")
-    out.attrs = {"energy_scale": scale,
-                 "residual_relative": float(abs(residual).max()) / scale if scale else 0.0}
-    return out
+    each = [step_work(w.element_force[:, e], w.element_deflection[:, e])
+            for e in range(w.element_force.shape[1])]  # fmt: skip
+    terms["element_work_each"] = np.stack(each, axis=1) if each else np.zeros((w.time.size, 0))
+    terms["element_work"] = terms["element_work_each"].sum(axis=1)
+    return terms, gap
+
+
+class EnergyAccumulator:
+    """The balance of a run fed sample blocks in time order (:meth:`add`): windows of ``CHUNK``
+    samples, each term continued from the window before; running maxima give the scale and
+    the relative residual. With ``keep``, the terms' histories (and what the recoverable
+    energies need) are kept for :meth:`dataset`; without, the working set does not grow."""
+
+    def __init__(self, system: CoupledSystem, keep: bool = False) -> None:
+        self.system, self.keep = system, keep
+        self._pending: list[EnergyInputs] = []
+        self._last: EnergyInputs | None = None  # the previous window's last sample
+        self._carry: dict[str, np.ndarray] = {}
+        self._largest: dict[str, float] = dict.fromkeys(STORED + DISSIPATED + INPUTS, 0.0)
+        self._residual = 0.0
+        self._static = 0.0
+        self._kept: list[tuple[dict[str, np.ndarray], EnergyInputs, np.ndarray]] = []
+
+    def add(self, inputs: EnergyInputs) -> None:
+        """Book the samples ``inputs`` (the run's next ones)."""
+        self._pending.append(inputs)
+        if sum(p.time.size for p in self._pending) >= CHUNK:
+            self._flush(final=False)
+
+    def _flush(self, final: bool) -> None:
+        if not self._pending:
+            return
+        joined = EnergyInputs._make(np.concatenate(a) for a in zip(*self._pending, strict=True))
+        cut = joined.time.size if final else CHUNK * (joined.time.size // CHUNK)
+        now = EnergyInputs._make(a[:cut] for a in joined)
+        rest = EnergyInputs._make(a[cut:] for a in joined)
+        self._pending = [rest] if rest.time.size else []
+        if now.time.size:
+            self._book(now)
+
+    def _book(self, now: EnergyInputs) -> None:
+        first = self._last is None
+        window = now if first else EnergyInputs._make(
+            np.concatenate(a) for a in zip(self._last, now, strict=True))  # fmt: skip
+        terms, gap = window_terms(self.system, window)
+        skip = 0 if first else 1
+        values = {name: v[skip:] + self._carry.get(name, 0.0) for name, v in terms.items()}
+        self._carry = {name: v[-1] for name, v in values.items()}
+        self._last = EnergyInputs._make(a[-1:] for a in now)
+        if first:
+            u0, system = now.u[:1], self.system
+            stiffness = 0.5 * (system.vehicle_stiffness + system.vehicle_stiffness.T)
+            elastic = 0.5 * ((u0 @ stiffness) * u0).sum()
+            self._static = SCALE_FLOOR * (abs(float(elastic))
+                                          + abs(float(u0[0] @ system.vehicle_gravity)))
+        for name in self._largest:
+            self._largest[name] = max(self._largest[name], float(np.abs(values[name]).max()))
+        residual = (sum(values[n] for n in STORED + DISSIPATED) - sum(values[n] for n in INPUTS))
+        self._residual = max(self._residual, float(np.abs(residual).max()))
+        if self.keep:
+            self._kept.append((values, now, gap[skip:]))
+
+    def finish(self) -> EnergyAccumulator:
+        """Book what is pending (call once, after the last :meth:`add`)."""
+        self._flush(final=True)
+        return self
+
+    @property
+    def scale(self) -> float:
+        """J: the largest magnitude of any term, at least the static floor."""
+        return max([*self._largest.values(), self._static])
+
+    @property
+    def residual_relative(self) -> float:
+        """max |R| / scale."""
+        return self._residual / self.scale if self.scale else 0.0
+
+    def dataset(self) -> xr.Dataset:
+        """The terms over time (needs ``keep``; after :meth:`finish`)."""
+        from ..assembly.system import CONTACT
+
+        system = self.system
+        parts, inputs, gaps = zip(*self._kept, strict=True)
+        values = {name: np.concatenate([p[name] for p in parts]) for name in parts[0]}
+        run = EnergyInputs._make(np.concatenate(a) for a in zip(*inputs, strict=True))
+        gap, time = np.concatenate(gaps), run.time
+        each = values.pop("element_work_each")
+        data = {name: ("time", v, {"units": "J"}) for name, v in values.items()}
+        contact = np.flatnonzero(system.wheel_kind == CONTACT)
+        data["contact_recoverable"] = ("time", sum(
+            (recoverable_energy(system.contact_law[w], system.contact_parameters, w, gap[:, i])
+             for i, w in enumerate(contact)), np.zeros(time.size)), {"units": "J"})  # fmt: skip
+        coords = {"time": time}
+        if system.element_names:
+            recoverable = np.stack([element_recoverable(system, e, run.element_force[:, e],
+                                                        run.element_deflection[:, e])
+                                    for e in range(each.shape[1])], axis=1)  # fmt: skip
+            data["element_work_each"] = (("time", "element"), each, {"units": "J"})
+            data["element_recoverable"] = (("time", "element"), recoverable, {"units": "J"})
+            coords["element"] = np.array(system.element_names, dtype=str)
+        out = xr.Dataset(data, coords=coords)
+        residual = (sum(out[n] for n in STORED + DISSIPATED) - sum(out[n] for n in INPUTS))
+        out["residual"] = residual.assign_attrs(units="J")
+        out.attrs = {"energy_scale": self.scale, "residual_relative": self.residual_relative}
+        return out
+
+
+def energy_balance(ds: xr.Dataset, system: CoupledSystem) -> xr.Dataset:
+    """The terms of the module docstring over ``time`` for a run ``ds`` of ``system`` (one
+    :func:`railvib.record` Dataset with every step and the channels :func:`needed_channels`),
+    with ``residual`` and the attrs ``energy_scale`` (J) and ``residual_relative``
+    (max |R| / scale). Read ``CHUNK`` samples at a time (a Dataset opened from a file stays on
+    disk but for the terms)."""
+    missing = [name for name in needed_channels(system) if name not in ds]
+    problems = []
+    if missing:
+        problems.append(f"output.channels: the energy balance needs {', '.join(missing)}, "
+                        "which this run did not record")  # fmt: skip
+    step = int(ds.attrs.get("decimate", 1))
+    if step != 1:
+        problems.append(f"output.decimate = {step}: the energy balance needs every step")
+    if problems:
+        raise ModelError(problems, title="energy balance not available")
+    balance = EnergyAccumulator(system, keep=True)
+    for start in range(0, ds.sizes["time"], CHUNK):
+        balance.add(EnergyInputs.of_dataset(ds, system, slice(start, start + CHUNK)))
+    return balance.finish().dataset()

@@ -63,6 +63,21 @@ CHANNELS: dict[str, str] = {
 """Every channel name, with a one-line description (units and signs: railvib.results)."""
 
 
+PLOT_CHANNELS = {
+    "midspan_deflection": ("bridge_displacement",),
+    "midspan_acceleration": ("bridge_acceleration",),
+    "vehicle_acceleration": ("vehicle_acceleration",),
+    "midspan_lateral": ("bridge_lateral_displacement", "bridge_lateral_acceleration"),
+    "wheelset_lateral": ("wheel_position", "wheel_lateral_shift", "contact_force_lateral",
+                         "flange_contact"),
+    "coupling_forces": ("coupling_force", "element_force"),
+    "derailment_quotients": ("contact_force", "contact_force_lateral", "wheel_position"),
+    "car_body_comfort": ("vehicle_acceleration",),
+}
+"""The channels each standard plot draws (the function of the same name in
+:mod:`railvib.post.plotting` and :mod:`railvib.post.train_plots`)."""
+
+
 def unknown_channels(names: list[str]) -> list[str]:
     """Problem lines for the names in ``names`` that are not channels."""
     bad = [name for name in names if name not in CHANNELS]

@@ -433,13 +433,15 @@ def record(stream: StateStream, channels: list[str] | None = None, decimate: int
             losses += int(contact_loss(system, block.contact_force).sum())
             drift = np.maximum(drift, np.abs(block.vehicle_displacement).max(axis=0))
             steps = block.first_step + np.arange(block.time.size)
-            rows = np.flatnonzero(steps % decimate == 0)
-            if not rows.size:
-                continue
-            fields = {name: getattr(block, name)[rows] for name in BLOCK_FIELDS}
+            fields = {name: getattr(block, name) for name in BLOCK_FIELDS}
             data, laws = block_channels(system, fields, station_shapes,
                                         loads if wants_static else None)  # fmt: skip
-            _check_finite(data, block.time[rows], steps[rows], system, skip=laws)
+            _check_finite(data, block.time, steps, system, skip=laws)
+            rows = np.flatnonzero(steps % decimate == 0)  # of the whole block's channels: the
+            if not rows.size:  # same arithmetic as an undecimated run, so the same samples
+                continue
+            data = {k: (v[0], v[1][rows], *v[2:]) if v[0][:1] == ("time",) else v
+                    for k, v in data.items()}  # fmt: skip
             if sink is None:
                 template = _template(system, data, block.time[rows], channels)
                 sink = (MemorySink(template, n_time) if path is None

@@ -23,6 +23,8 @@ if TYPE_CHECKING:
 
 BUFFER_BYTES = 16 * 2**20
 """Bytes of samples a file sink gathers before writing them (one chunk of every variable)."""
+BUFFER_SAMPLES = 4096
+"""Samples a file sink gathers at most (the chunk length along time)."""
 
 
 def _timed(template: xr.Dataset) -> list[str]:
@@ -71,7 +73,7 @@ class FileSink:
         self.timed = timed = _timed(template)
         row_bytes = sum(template[n].dtype.itemsize * int(np.prod(template[n].shape[1:]))
                         for n in timed)  # fmt: skip
-        self.rows = int(max(1, min(n_time, BUFFER_BYTES // max(row_bytes, 1))))
+        self.rows = int(max(1, min(n_time, BUFFER_SAMPLES, BUFFER_BYTES // max(row_bytes, 1))))
         encoding = {n: {"chunksizes": (self.rows, *(max(1, d) for d in template[n].shape[1:]))}
                     for n in timed}  # fmt: skip
         layout = netcdf_ready(template.isel(time=slice(0, 0)))

@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..channels import require
 from ..errors import ModelError
 
 if TYPE_CHECKING:
@@ -81,6 +82,7 @@ def floor_acceleration(
     zero)."""
     import xarray as xr
 
+    require(ds, ["vehicle_acceleration"], "the floor acceleration")
     acceleration = ds["vehicle_acceleration"]
     dofs = set(acceleration["vehicle_dof"].values.tolist())
     total = xr.zeros_like(acceleration.isel(vehicle_dof=0, drop=True))

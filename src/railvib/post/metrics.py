@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..bridges import stations as named
+from ..channels import require
 from ..errors import ModelError
 
 if TYPE_CHECKING:
@@ -109,12 +110,14 @@ def _at(da: xr.DataArray, station: float | None) -> xr.DataArray:
 
 def max_deflection(ds: xr.Dataset, station: float | None = None) -> xr.DataArray:
     """Largest downward deflection over time (m), per station or at the nearest ``station``."""
+    require(ds, ["bridge_displacement"], "the deflection")
     return (-_at(ds.bridge_displacement, station)).max("time")
 
 
 def dynamic_amplification(ds: xr.Dataset, station: float | None = None) -> xr.DataArray:
     """Dynamic amplification factor: max dynamic deflection / max static deflection of the same
     train (static wheel loads at the same positions, same modal model)."""
+    require(ds, ["bridge_displacement", "bridge_static_displacement"], "dynamic amplification")
     dynamic = max_deflection(ds, station)
     static = (-_at(ds.bridge_static_displacement, station)).max("time")
     ratio = dynamic / static
@@ -128,7 +131,10 @@ def deck_acceleration(ds: xr.Dataset, cutoff_frequency: float | None = None) -> 
     import xarray as xr
 
     if cutoff_frequency is None:
+        require(ds, ["bridge_acceleration"], "the deck acceleration")
         return ds.bridge_acceleration
+    require(ds, ["bridge_modal_acceleration", "station_shape"],
+            "the deck acceleration with a cut-off frequency")  # fmt: skip
     keep = ds.mode_frequency <= cutoff_frequency
     modal = ds.bridge_modal_acceleration.where(keep, 0.0)
     return xr.dot(modal, ds.station_shape, dim="mode")
@@ -157,6 +163,7 @@ def max_deck_acceleration(
 
 def max_vehicle_acceleration(ds: xr.Dataset) -> xr.DataArray:
     """Largest absolute acceleration of each vehicle DOF (m/s² or rad/s²)."""
+    require(ds, ["vehicle_acceleration"], "the vehicle accelerations")
     return abs(ds.vehicle_acceleration).max("time")
 
 
@@ -172,31 +179,38 @@ def span_summary(ds: xr.Dataset, cutoff_frequency: float | None = None) -> xr.Da
       never NaN);
     * ``midspan_max_deflection``, ``midspan_dynamic_amplification``: at the span's midpoint.
 
-    Extra dims of the summary (``speed``, ``train``, varied fields) are kept."""
+    Extra dims of the summary (``speed``, ``train``, varied fields) are kept. Of a run
+    recorded with ``output.channels``, the values its channels give (at least one)."""
     import xarray as xr
 
-    if "bridge_displacement" in ds:
-        deflection = max_deflection(ds)
-        amplification = dynamic_amplification(ds)
-        acceleration = max_deck_acceleration(ds, cutoff_frequency=cutoff_frequency)
+    if "time" in ds.dims:
+        values = {}
+        if "bridge_displacement" in ds:
+            values["max_deflection"] = max_deflection(ds)
+            if "bridge_static_displacement" in ds:
+                values["dynamic_amplification"] = dynamic_amplification(ds)
+        if ("bridge_acceleration" if cutoff_frequency is None
+                else "bridge_modal_acceleration") in ds:  # fmt: skip
+            values["max_deck_acceleration"] = max_deck_acceleration(
+                ds, cutoff_frequency=cutoff_frequency)
+        if not values:
+            require(ds, ["bridge_displacement", "bridge_acceleration"], "the span summary")
     else:
-        deflection, amplification = ds.max_deflection, ds.dynamic_amplification
-        acceleration = ds.max_deck_acceleration
+        values = {name: ds[name] for name in ("max_deflection", "dynamic_amplification",
+                                              "max_deck_acceleration")}  # fmt: skip
     spans = station_spans(ds)
-    out = xr.Dataset({
-        "max_deflection": per_span(deflection, spans),
-        "dynamic_amplification": per_span(amplification, spans),
-        "max_deck_acceleration": per_span(acceleration, spans),
-    })  # fmt: skip
+    out = xr.Dataset({name: per_span(v, spans) for name, v in values.items()})
     middles = np.array(midspans(ds))
-    if middles.size == out.sizes["span"]:
+    if middles.size == out.sizes["span"] and "max_deflection" in out:
 
         def at_middles(da: xr.DataArray) -> xr.DataArray:
             picked = da.sel(station=xr.DataArray(middles, dims="span"), method="nearest")
             return picked.drop_vars([c for c in picked.coords if c.startswith("station")])
 
-        out["midspan_max_deflection"] = at_middles(deflection)
-        out["midspan_dynamic_amplification"] = at_middles(amplification)
+        out["midspan_max_deflection"] = at_middles(values["max_deflection"])
+        if "dynamic_amplification" in values:
+            out["midspan_dynamic_amplification"] = at_middles(values["dynamic_amplification"])
+    if middles.size == out.sizes["span"]:
         out = out.assign_coords(midspan=("span", middles, {"units": "m"}))
     bounds = span_bounds(ds)
     if len(bounds) == out.sizes["span"]:

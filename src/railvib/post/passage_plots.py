@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from ..channels import require
 from .plotting import _legend_outside, plt, run_title
 
 
@@ -70,9 +71,11 @@ def deck_profile(ds: xr.Dataset, variable: str = "bridge_displacement") -> xr.Da
     if not ds.sizes.get("station"):
         raise KeyError("the run recorded no deck stations (output.stations)")
     modal = MODAL.get(variable)
+    if not (modal in ds and "deck_shape" in ds):
+        require(ds, [variable], "the deck profile")
     if modal in ds and "deck_shape" in ds:
         field = xr.dot(ds[modal], ds.deck_shape, dim="mode").rename(deck_x="x")
-        field.attrs = dict(ds[variable].attrs)
+        field.attrs = dict(ds[variable].attrs) if variable in ds else {}
         return field.transpose("time", "x")
     field = ds[variable].transpose("time", "station")
     return xr.DataArray(field.values, coords={"time": ds.time, "x": ds.station.values},
@@ -90,6 +93,7 @@ def deck_response_map(ds: xr.Dataset, *, variable: str = "bridge_displacement",
     positive, or ``bridge_acceleration`` in m/s²) along the deck (:func:`deck_profile`: a fine
     grid from the modal coordinates where recorded, else the stations), with the axles' paths
     x_k(t) drawn over it."""
+    require(ds, ["wheel_position"], "the deck response map")
     field = deck_profile(ds, variable)
     scale, label = ((-1e3, "deflection (mm, down positive)") if variable == "bridge_displacement"
                     else (1.0, f"{variable} ({ds[variable].attrs.get('units', '')})"))  # fmt: skip
@@ -131,6 +135,7 @@ def passage_animation(ds: xr.Dataset, *, frames: int = 60):
     spread over the run. Fewer than two stations raise ``KeyError``."""
     from matplotlib.animation import FuncAnimation
 
+    require(ds, ["wheel_position"], "the passage animation")
     x, deflection, ylabel = _passage_axes(ds)
     keep = _thinned(ds, frames)
     times = ds.time.values[keep]

@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
+from ..channels import PLOT_CHANNELS, require  # noqa: E402
 from .eurocode import DECK_ACCELERATION_LIMITS  # noqa: E402
 from .metrics import deck_acceleration, deck_acceleration_cutoff, midspans  # noqa: E402
 
@@ -92,14 +93,16 @@ def _legend_outside(ax, **kwargs):
 
 def midspan_deflection(ds: xr.Dataset):
     """Dynamic and static deflection at the midspan of every span."""
+    require(ds, PLOT_CHANNELS["midspan_deflection"], "the midspan deflection plot")
     fig, ax = plt.subplots(figsize=(9, 4), layout="constrained")
     lines = _midspans(ds)
     for i, (label, x) in enumerate(lines):
         at = ds.sel(station=x)
         name = "" if len(lines) == 1 else f" {label}"
         ax.plot(ds.time, -1e3 * at.bridge_displacement, color=f"C{i}", label=f"dynamic{name}")
-        ax.plot(ds.time, -1e3 * at.bridge_static_displacement, "--", color=f"C{i}",
-                label=f"static{name}")  # fmt: skip
+        if "bridge_static_displacement" in ds:
+            ax.plot(ds.time, -1e3 * at.bridge_static_displacement, "--", color=f"C{i}",
+                    label=f"static{name}")  # fmt: skip
     where = f"Deflection at {lines[0][0]}" if len(lines) == 1 else "Deflection at midspans"
     ax.set(xlabel="time (s)", ylabel="deflection (mm, down positive)", title=where)
     fig.suptitle(run_title(ds))
@@ -207,6 +210,7 @@ def vehicle_acceleration(ds: xr.Dataset):
     one row per part: car bodies first (body.bounce, body.lateral … used for comfort), then
     bolsters, bogies, wheelsets; a train of more than :data:`MANY_DOFS` DOFs shows its head
     vehicle (the title says so)."""
+    require(ds, PLOT_CHANNELS["vehicle_acceleration"], "the vehicle acceleration plot")
     dofs = [str(d) for d in ds.vehicle_dof.values]
     vehicles = list(dict.fromkeys(d.split(".", 1)[0] for d in dofs))
     note = ""
@@ -250,6 +254,7 @@ def vehicle_acceleration(ds: xr.Dataset):
 def midspan_lateral(ds: xr.Dataset):
     """Lateral displacement (mm) and acceleration (m/s²) of the deck at the midspan of every
     span, +y to the left (decks with lateral modes)."""
+    require(ds, PLOT_CHANNELS["midspan_lateral"], "the midspan lateral plot")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True, layout="constrained")
     for i, (label, x) in enumerate(_midspans(ds)):
         at = ds.sel(station=x)
@@ -267,6 +272,7 @@ def midspan_lateral(ds: xr.Dataset):
 def wheelset_lateral(ds: xr.Dataset):
     """Lateral shift of each wheelset over its rails (mm; the mean of its two wheels' links),
     the lateral force of the rails on it (kN) and the flange contacts, against position."""
+    require(ds, PLOT_CHANNELS["wheelset_lateral"], "the wheelset lateral plot")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True, layout="constrained")
     links = [str(n) for n in ds.rail_link.values]
     wheelsets = list(dict.fromkeys(n.rsplit(".", 1)[0] for n in links))
@@ -316,7 +322,8 @@ def save_standard_plots(ds: xr.Dataset, directory: str | Path, prefix: str = "")
     """Write the run's standard PNG plots into ``directory`` (file names start with
     ``prefix``); return their paths. Coupled trains add their coupling forces, wheelsets that
     steer their derailment quotients, and both the car bodies' comfort
-    (:mod:`railvib.post.train_plots`)."""
+    (:mod:`railvib.post.train_plots`). A plot whose channels (:data:`PLOT_CHANNELS`) the run
+    did not record is left out."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -326,7 +333,7 @@ def save_standard_plots(ds: xr.Dataset, directory: str | Path, prefix: str = "")
             ("midspan_deflection", midspan_deflection),
             ("midspan_acceleration", midspan_acceleration),
         ]
-    if ds.vehicle_dof.size:
+    if ds.sizes.get("vehicle_dof"):
         makers.append(("vehicle_acceleration", vehicle_acceleration))
     if "bridge_lateral_displacement" in ds and ds.sizes.get("station"):
         makers.append(("midspan_lateral", midspan_lateral))
@@ -338,10 +345,13 @@ def save_standard_plots(ds: xr.Dataset, directory: str | Path, prefix: str = "")
         makers.append(("coupling_forces", coupling_forces))
     if "contact_force_lateral" in ds:
         makers.append(("derailment_quotients", derailment_quotients))
+    bodies = [str(d) for d in ds.vehicle_dof.values] if "vehicle_dof" in ds.coords else []
     if ("coupling_force" in ds or "contact_force_lateral" in ds) and any(
-            str(d).endswith(("body.bounce", "body.lateral")) for d in ds.vehicle_dof.values):
+            d.endswith(("body.bounce", "body.lateral")) for d in bodies):
         makers.append(("car_body_comfort", car_body_comfort))  # trains and lateral runs
     for name, make in makers:
+        if not all(channel in ds for channel in PLOT_CHANNELS[name]):
+            continue  # a run recorded with output.channels: the plot's channels are not there
         fig = make(ds)
         path = directory / f"{prefix}{name}.png"
         fig.savefig(path, dpi=120)

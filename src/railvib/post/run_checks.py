@@ -41,23 +41,27 @@ def car_body_dofs(ds: xr.Dataset) -> list[str]:
 
 
 def run_checks(ds: xr.Dataset, track: str = "ballasted") -> list[tuple[str, CheckResult]]:
-    """(where, check) for every check of the module docstring that the run allows."""
+    """(where, check) for every check of the module docstring that the run allows (and its
+    recorded channels: a run recorded with ``output.channels`` skips the others)."""
     rows = []
-    if ds.sizes.get("station"):
+    if ds.sizes.get("station") and ("bridge_displacement" in ds or "bridge_acceleration" in ds):
         modes = ds.sizes.get("mode", 0)
-        cutoff = deck_acceleration_cutoff(ds) if modes >= 3 else None
+        cutoff = (deck_acceleration_cutoff(ds)
+                  if modes >= 3 and "bridge_modal_acceleration" in ds else None)  # fmt: skip
         spans = span_summary(ds, cutoff_frequency=cutoff)
         for span in spans.span.values:
             one = spans.sel(span=span)
             where = f"span {int(span)}"
-            rows.append((where, deck_acceleration_check(float(one.max_deck_acceleration), track)))
-            if "span_length" in one.coords:
+            if "max_deck_acceleration" in one:
+                rows.append((where, deck_acceleration_check(float(one.max_deck_acceleration),
+                                                            track)))  # fmt: skip
+            if "span_length" in one.coords and "max_deflection" in one:
                 rows.append((where, vertical_deflection_check(
                     max(float(one.max_deflection), 0.0), float(one.span_length))))  # fmt: skip
-    for dof in car_body_dofs(ds):
+    for dof in car_body_dofs(ds) if "vehicle_acceleration" in ds else ():
         peak = float(abs(ds.vehicle_acceleration.sel(vehicle_dof=dof)).max())
         rows.append((dof, comfort_check(peak)))
-    for wheel in ds.wheel.values:
+    for wheel in ds.wheel.values if "contact_force" in ds else ():
         force = ds.contact_force.sel(wheel=wheel).values
         if np.ptp(force) == 0.0:
             continue  # a moving force (its load never changes): nothing to check
@@ -68,7 +72,7 @@ def run_checks(ds: xr.Dataset, track: str = "ballasted") -> list[tuple[str, Chec
         rows.append((str(wheel), CheckResult(
             "wheel unloading ΔQ/Q0 (contact kept while ≤ 1)", unloading, 1.0, "1", unloading,
             unloading <= 1.0, "railvib: loss of wheel–rail contact (no standard limit)")))
-    if "contact_force_lateral" in ds:
+    if "rail_link" in ds.dims:
         rows += _safety_checks(ds)
     return rows
 

@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from ..channels import require
 from ..errors import ModelError
 
 FILTER_HZ = 20.0
@@ -115,9 +116,10 @@ def processed_signals(ds: xr.Dataset) -> xr.Dataset:
     (sample, wheelset), one sample every 0.5 m of track; the 20 Hz ``vertical_force`` Q
     (time, rail_link), the static load ``static_load`` Q0 (rail_link) and ``axle_load`` P0
     (wheelset)."""
-    if "contact_force_lateral" not in ds:
+    if "rail_link" not in ds.dims:
         raise ModelError("running safety needs wheelsets that steer (lateral wheel–rail forces); "
                          "this run has none")  # fmt: skip
+    require(ds, ["contact_force_lateral", "contact_force", "wheel_position"], "running safety")
     links = [str(n) for n in ds.rail_link.values]
     wheel_index = {str(n): i for i, n in enumerate(ds.wheel.values)}
     columns = [wheel_index[n] for n in links]

@@ -32,40 +32,25 @@ def run_table(ds: xr.Dataset) -> pd.DataFrame:
     """Headline quantities of one run: one row per (quantity, location). Locations are the
     stations (named by span on a bridge of several spans) and then every span (``span 1
     (0-20 m)``: the worst of its stations); a station on a support has no dynamic
-    amplification row (its static deflection is zero)."""
+    amplification row (its static deflection is zero). A run recorded with
+    ``output.channels`` has the rows its channels give."""
     import pandas as pd
 
     rows = []
-    if ds.sizes.get("station"):
-        spans = span_summary(ds)
-        single = spans.sizes["span"] == 1
-        deflection, daf = max_deflection(ds), dynamic_amplification(ds)
-        acceleration = max_deck_acceleration(ds)
-        for x, name in zip(ds.station.values, station_names(ds), strict=True):
-            where = _station_location(float(x), name, single)
-            rows.append(("max deflection", where, float(deflection.sel(station=x)), "m"))
-            if np.isfinite(float(daf.sel(station=x))):
-                rows.append(("dynamic amplification", where, float(daf.sel(station=x)), "-"))
-            rows.append(("max deck acceleration", where, float(acceleration.sel(station=x)),
-                         "m/s^2"))  # fmt: skip
-        for span in spans.span.values:
-            one = spans.sel(span=span)
-            where = f"span {int(span)}"
-            if "span_start" in one.coords:
-                where += f" ({float(one.span_start):g}-{float(one.span_end):g} m)"
-            rows.append(("max deflection", where, float(one.max_deflection), "m"))
-            rows.append(("dynamic amplification", where, float(one.dynamic_amplification), "-"))
-            rows.append(("max deck acceleration", where, float(one.max_deck_acceleration),
-                         "m/s^2"))  # fmt: skip
-    for dof, value in abs(ds.vehicle_acceleration).max("time").to_series().items():
-        unit = "rad/s^2" if dof.rsplit(".", 1)[-1] in {"roll", "pitch", "yaw"} else "m/s^2"
-        rows.append(("max vehicle acceleration", dof, float(value), unit))
-    force = ds.contact_force
-    for wheel in ds.wheel.values:
-        rows.append(("min contact force", str(wheel), float(force.sel(wheel=wheel).min()), "N"))
-        rows.append(("max contact force", str(wheel), float(force.sel(wheel=wheel).max()), "N"))
-    if "contact_force_lateral" in ds:
-        rows += _lateral_rows(ds)
+    if ds.sizes.get("station") and ("bridge_displacement" in ds or "bridge_acceleration" in ds):
+        rows += _bridge_rows(ds)
+    if "vehicle_acceleration" in ds:
+        for dof, value in abs(ds.vehicle_acceleration).max("time").to_series().items():
+            unit = "rad/s^2" if dof.rsplit(".", 1)[-1] in {"roll", "pitch", "yaw"} else "m/s^2"
+            rows.append(("max vehicle acceleration", dof, float(value), unit))
+    if "contact_force" in ds:
+        force = ds.contact_force
+        for wheel in ds.wheel.values:
+            one = force.sel(wheel=wheel)
+            rows.append(("min contact force", str(wheel), float(one.min()), "N"))
+            rows.append(("max contact force", str(wheel), float(one.max()), "N"))
+    if "rail_link" in ds.dims:
+        rows += _lateral_rows(ds) + _lateral_deck_rows(ds)
     if "coupling_force" in ds:  # coupled trains: the hook's pull and the buffers' push
         for coupling in ds.coupling.values:
             force = ds.coupling_force.sel(coupling=coupling)
@@ -77,11 +62,42 @@ def run_table(ds: xr.Dataset) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["quantity", "location", "value", "unit"])
 
 
+def _bridge_rows(ds: xr.Dataset) -> list[tuple]:
+    """Per station, then per span: deflection, dynamic amplification, deck acceleration (those
+    the recorded channels give)."""
+    spans = span_summary(ds)
+    single = spans.sizes["span"] == 1
+    per_station = {}
+    if "bridge_displacement" in ds:
+        per_station["max deflection"] = (max_deflection(ds), "m")
+        if "bridge_static_displacement" in ds:
+            per_station["dynamic amplification"] = (dynamic_amplification(ds), "-")
+    if "bridge_acceleration" in ds:
+        per_station["max deck acceleration"] = (max_deck_acceleration(ds), "m/s^2")
+    rows = []
+    for x, name in zip(ds.station.values, station_names(ds), strict=True):
+        where = _station_location(float(x), name, single)
+        for quantity, (values, unit) in per_station.items():
+            value = float(values.sel(station=x))
+            if quantity != "dynamic amplification" or np.isfinite(value):
+                rows.append((quantity, where, value, unit))
+    names = {"max deflection": "max_deflection", "dynamic amplification": "dynamic_amplification",
+             "max deck acceleration": "max_deck_acceleration"}  # fmt: skip
+    for span in spans.span.values:
+        one = spans.sel(span=span)
+        where = f"span {int(span)}"
+        if "span_start" in one.coords:
+            where += f" ({float(one.span_start):g}-{float(one.span_end):g} m)"
+        for quantity, (_, unit) in per_station.items():
+            rows.append((quantity, where, float(one[names[quantity]]), unit))
+    return rows
+
+
 def _lateral_rows(ds: xr.Dataset) -> list[tuple]:
-    """Wheelsets that steer: largest lateral shift and flange force, the EN 14363 running-safety
-    quantities (:mod:`railvib.post.safety`; skipped for a run shorter than their 2 m window), and
-    the deck's lateral response and the alignment's largest uncompensated acceleration. With one
-    vehicle its ``vehicle[0].`` prefix is left out of the locations (80 columns)."""
+    """Wheelsets that steer: largest lateral shift and flange force and the EN 14363
+    running-safety quantities (:mod:`railvib.post.safety`; skipped for a run shorter than their
+    2 m window or without their channels). With one vehicle its ``vehicle[0].`` prefix is left
+    out of the locations (80 columns)."""
     from ..errors import ModelError
     from .safety import safety_table
 
@@ -94,9 +110,11 @@ def _lateral_rows(ds: xr.Dataset) -> list[tuple]:
     rows = []
     for link in names:
         at = ds.sel(rail_link=link)
-        rows.append(("max |lateral shift|", where(link),
-                     float(abs(at.wheel_lateral_shift).max()), "m"))  # fmt: skip
-        rows.append(("max flange force", where(link), float(at.flange_force.max()), "N"))
+        if "wheel_lateral_shift" in ds:
+            rows.append(("max |lateral shift|", where(link),
+                         float(abs(at.wheel_lateral_shift).max()), "m"))  # fmt: skip
+        if "flange_force" in ds:
+            rows.append(("max flange force", where(link), float(at.flange_force.max()), "N"))
     try:
         for row in safety_table(ds).itertuples():
             unit = "N" if row.quantity.endswith(" N") else "-"
@@ -104,9 +122,15 @@ def _lateral_rows(ds: xr.Dataset) -> list[tuple]:
             rows.append((f"{row.quantity.removesuffix(' N')} ≤ {row.limit:.3g} {verdict}",
                          where(row.where), row.value, unit))  # fmt: skip
     except ModelError:
-        pass  # the run is too short for the EN 14363 processing
-    if "bridge_lateral_displacement" in ds:
-        for name in ("bridge_lateral_displacement", "bridge_lateral_acceleration"):
+        pass  # the run is too short for the EN 14363 processing, or lacks its channels
+    return rows
+
+
+def _lateral_deck_rows(ds: xr.Dataset) -> list[tuple]:
+    """The deck's lateral response and the alignment's largest uncompensated acceleration."""
+    rows = []
+    for name in ("bridge_lateral_displacement", "bridge_lateral_acceleration"):
+        if name in ds:
             value = abs(ds[name]).max("time")
             unit = "m" if name.endswith("displacement") else "m/s^2"
             for x in ds.station.values:

@@ -8,6 +8,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 
+from ..channels import PLOT_CHANNELS, require
 from .comfort import sperling_index
 from .plotting import _legend_outside, run_title
 from .safety import low_pass, sliding_mean
@@ -16,6 +17,7 @@ from .safety import low_pass, sliding_mean
 def coupling_forces(ds: xr.Dataset):
     """The longitudinal force of each coupling (kN, tension +) against time, and the part its
     buffers carry (compression, dashed)."""
+    require(ds, PLOT_CHANNELS["coupling_forces"], "the coupling forces plot")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True, layout="constrained")
     elements = [str(e) for e in ds.element.values]
     for i, name in enumerate(str(c) for c in ds.coupling.values):
@@ -49,6 +51,7 @@ def derailment_quotients(ds: xr.Dataset):
     """Y/Q of every wheel of wheelsets that steer against the wheel's position: the 20 Hz
     signal (thin) and its 2 m sliding mean (EN 14363, ``railvib.post.safety``; thick); above
     :data:`MANY_WHEELS` wheels, each vehicle's leading wheelset."""
+    require(ds, PLOT_CHANNELS["derailment_quotients"], "the derailment quotients plot")
     fig, ax = plt.subplots(figsize=(9, 4.5), layout="constrained")
     wheel = {str(n): i for i, n in enumerate(ds.wheel.values)}
     step = float(np.median(np.diff(ds.time.values)))
@@ -81,6 +84,7 @@ def derailment_quotients(ds: xr.Dataset):
 def car_body_comfort(ds: xr.Dataset):
     """Vertical and lateral accelerations of every car body with their Sperling index Wz
     (``railvib.post.comfort.sperling_index``) in the legend."""
+    require(ds, PLOT_CHANNELS["car_body_comfort"], "the car body comfort plot")
     dofs = [str(d) for d in ds.vehicle_dof.values]
     directions = [(m, d) for m, d in (("bounce", "vertical"), ("lateral", "lateral"))
                   if any(x.endswith(f"body.{m}") for x in dofs)]  # fmt: skip

@@ -143,6 +143,8 @@ def _run_sections(ds: xr.Dataset, *, animation: bool = True, frames: int = 30,
                   track: str = "ballasted") -> Page:  # fmt: skip
     import tempfile
 
+    from ..channels import PLOT_CHANNELS, has
+    from ..errors import ModelError
     from ..post import run_table
     from ..post.assessment import bridge_checks
     from ..post.passage_plots import (
@@ -181,11 +183,13 @@ def _run_sections(ds: xr.Dataset, *, animation: bool = True, frames: int = 30,
     if ds.sizes.get("station"):
         makers += [(midspan_deflection, "deflection at midspans", "midspan_deflection"),
                    (midspan_acceleration, "deck acceleration at midspans (EN 1990 A2 cut-off)",
-                    "midspan_acceleration"),
-                   (deck_response_map, "x–t map of the deck deflection at the recorded stations",
-                    "deck_response_map")]  # fmt: skip
-    if ds.vehicle_dof.size:
+                    "midspan_acceleration")]  # fmt: skip
+        if has(ds, "bridge_displacement", "wheel_position"):
+            makers.append((deck_response_map, "x–t map of the deck deflection at the recorded "
+                           "stations", "deck_response_map"))  # fmt: skip
+    if ds.sizes.get("vehicle_dof"):
         makers.append((vehicle_acceleration, "vehicle accelerations", "vehicle_acceleration"))
+    makers = [m for m in makers if has(ds, *PLOT_CHANNELS.get(m[2], ()))]
     if "rail_displacement" in ds and ds.sizes.get("rail_station", 0) >= 2:
         times = ds.time.values[[len(ds.time) // 4, len(ds.time) // 2, 3 * len(ds.time) // 4]]
         makers.append((lambda d: rail_deflection_along_track(d, times),
@@ -196,8 +200,9 @@ def _run_sections(ds: xr.Dataset, *, animation: bool = True, frames: int = 30,
         with tempfile.TemporaryDirectory() as folder:
             try:
                 path = save_passage_animation(ds, Path(folder) / "passage.gif", frames=frames)
-            except KeyError as why:
-                plots.paragraphs.append(f"No animation: {why.args[0]}.")
+            except (KeyError, ModelError) as why:
+                text = why.args[0] if isinstance(why, KeyError) else "; ".join(why.problems)
+                plots.paragraphs.append(f"No animation: {text}.")
             else:
                 plots.figures.append(Figure(file_data_uri(path), "animation of the passage "
                                             "(deflection with the axles)", "passage"))  # fmt: skip
@@ -275,7 +280,8 @@ def _study_sections(ds: xr.Dataset, **options) -> Page:
 
 KINDS: dict[str, tuple[Callable[[xr.Dataset], bool], Callable[..., Page]]] = {
     "study": (lambda ds: "study_json" in ds.attrs, _study_sections),
-    "run": (lambda ds: "time" in ds.dims and "wheel_position" in ds, _run_sections),
+    "run": (lambda ds: "time" in ds.dims and ("wheel_position" in ds or "decimate" in ds.attrs),
+            _run_sections),
     "sweep": (lambda ds: "speed" in ds.dims and "max_deck_acceleration" in ds, _sweep_sections),
 }
 

@@ -29,6 +29,8 @@ the JSON Schema of ``railvib schema``, and each checks one number:
   edge) moves more than the right one (observed 27.0 against 26.6 mm: the torsional modes);
 * ``evripos``: symmetric wheel pairs on the centred track excite no torsional (antisymmetric)
   plate mode: |twist| < 1e-9 rad (observed 2e-12, round-off);
+* ``recorded_channels``: the Dataset holds exactly the channels of ``output.channels``, sampled
+  every ``output.decimate`` steps of the integrator;
 * ``braking_train_on_bridge``: once the braking force is held, the first coupling carries
   3/4 of it (it decelerates the three coaches behind: F·M_behind/M), within 5 % over the last
   200 samples (the passage and the rails keep the couplings oscillating by a few kN);
@@ -98,6 +100,9 @@ def _check_number(name: str, scenario: rv.Scenario, ds) -> None:
         final = ds.coupling_force.isel(time=slice(-200, None)).mean("time").values
         np.testing.assert_allclose(final, [2 * braking / 3, braking / 3], rtol=0.05)
         assert bool(rv.post.safety.safety_table(ds).ok.all())
+    if name == "recorded_channels":  # only the channels asked for, every 4th step
+        assert set(ds.data_vars) == set(scenario.output.channels)
+        assert float(ds.time[1] - ds.time[0]) == pytest.approx(4 * ds.attrs["time_step"])
     if name == "braking_train_on_bridge":  # the leading coupling holds back 3 of 4 coaches
         braking = float(scenario.traction.force)
         final = ds.coupling_force.sel(coupling="coupling[0]").isel(time=slice(-200, None))

@@ -2,8 +2,8 @@
 and the check that a result holds what a computation needs.
 
 A run records every channel its model has unless ``output.channels`` names some; which ones
-a model has is in :mod:`railvib.results`. Time-independent variables (``station_shape``,
-``deck_shape``) come with any recorded channel that shares a dimension with them.
+a model has is in :mod:`railvib.results`. The time-independent mode shapes (``station_shape``,
+``deck_shape``) come with the recorded modal channels (or when named).
 """
 
 from __future__ import annotations

@@ -375,12 +375,12 @@ def _no_samples(system: CoupledSystem):
 
 def _selected(data: dict[str, tuple], channels: list[str] | None) -> dict[str, tuple]:
     """The time channels of ``channels`` (all without it) and the time-independent variables
-    that share a dimension other than ``time`` with one of them (or are named)."""
+    (the shapes, last dimension ``mode``) whose last dimension one of them has, or named."""
     timed = {k: v for k, v in data.items() if v[0][:1] == ("time",)
              and (channels is None or k in channels)}  # fmt: skip
     dims = {d for v in timed.values() for d in v[0][1:]}
     fixed = {k: v for k, v in data.items() if v[0][:1] != ("time",)
-             and (k in (channels or ()) or channels is None or dims & set(v[0]))}  # fmt: skip
+             and (channels is None or k in channels or v[0][-1] in dims)}  # fmt: skip
     return timed | fixed
 
 

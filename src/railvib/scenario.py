@@ -130,7 +130,8 @@ class OutputSettings(Model):
     channels: list[str] | None = Field(
         None, min_length=1,
         description="channels to record (railvib.channels.CHANNELS); default: every channel "
-        "of the run's model. Time-independent shapes come with the channels that use them",
+        "of the run's model. The mode shapes (station_shape, deck_shape) come with the modal "
+        "channels",
     )
     decimate: int = Field(
         1, ge=1,

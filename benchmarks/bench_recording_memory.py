@@ -89,7 +89,8 @@ def main() -> None:
     trees = {"this tree": args.tree.resolve()}
     if not args.no_baseline:
         trees = {"baseline": args.baseline.resolve()} | trees
-    measure(trees["this tree"], cars, rails, 0.0)  # warm: kernels compiled, track modes cached
+    for tree in trees.values():  # warm: each tree's kernels compiled, the track modes cached
+        measure(tree, cars, rails, 0.0)
     print(f"peak resident memory of a run: {cars} pitch-plane cars, {rails} rail(s) on pads over "
           "a 25 m deck (record = result in memory; file = streamed into results.nc)")
     with tempfile.TemporaryDirectory() as folder:

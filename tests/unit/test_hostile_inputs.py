@@ -374,7 +374,7 @@ def test_cli_refuses_hostile_scenario(case, tmp_path):
 def test_cli_reports_a_foreign_exception_without_traceback(tmp_path, monkeypatch):
     import importlib
 
-    def broken(scenario):
+    def broken(scenario, **_):
         raise MemoryError
 
     # the CLI imports simulate when a command runs: patch the module it comes from

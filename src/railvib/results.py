@@ -52,7 +52,7 @@ from .assembly import CoupledSystem
 from .assembly.system import FORCE
 from .errors import ModelError, NumericalError
 from .laws import LAWS
-from .post.energy import EnergyAccumulator, EnergyInputs
+from .post.energy import SHAPE_BYTES, EnergyAccumulator, EnergyInputs
 from .solvers import StateStream
 
 __version__ = version("railvib")
@@ -202,16 +202,12 @@ def deck_shape_channels(system: CoupledSystem, points: int = 201) -> tuple[dict,
             {"deck_x": ("deck_x", grid, {"units": "m"})})  # fmt: skip
 
 
-SHAPE_BYTES = 64 * 2**20
-"""Bytes of mode-shape values evaluated at once for the static response (bounds the memory)."""
-
-
 def static_modal_displacement(
     system: CoupledSystem, positions: np.ndarray, loads: np.ndarray
 ) -> np.ndarray:
     """q_s = −Ω⁻² Σ_w φ(x_w) N_w: static modal response to wheel loads at ``positions``
-    (array ``(time, wheels)``), same modes as the dynamic run; ``SHAPE_BYTES`` of shapes at a
-    time."""
+    (array ``(time, wheels)``), same modes as the dynamic run; ``SHAPE_BYTES``
+    (railvib.post.energy) of shapes at a time."""
     n = system.n_modes
     out = np.empty((positions.shape[0], n))
     rows = max(1, SHAPE_BYTES // (8 * 4 * max(positions.shape[1], 1) * max(n, 1)))

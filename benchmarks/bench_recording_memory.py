@@ -32,7 +32,7 @@ import railvib as rv
 cars, rails, after, path = int(sys.argv[1]), int(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
 sleepers = {"mass": "150 kg", "ballast_stiffness": "100 MN/m", "ballast_damping": "80 kN*s/m"}
 if rails == 2:
-    sleepers["ballast_mass"] = "300 kg"
+    sleepers |= {"ballast_mass": "300 kg", "subgrade_stiffness": "80 MN/m"}
 scenario = rv.Scenario.model_validate({
     "bridge": {"type": "simply_supported_beam", "span": "25 m", "bending_stiffness": 8.323e9,
                "mass_per_length": 2303.0, "damping_ratio": 0.02, "modes": 6},

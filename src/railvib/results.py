@@ -436,8 +436,9 @@ def record(stream: StateStream, channels: list[str] | None = None, decimate: int
             rows = np.flatnonzero(steps % decimate == 0)  # of the whole block's channels: the
             if not rows.size:  # same arithmetic as an undecimated run, so the same samples
                 continue
-            data = {k: (v[0], v[1][rows], *v[2:]) if v[0][:1] == ("time",) else v
-                    for k, v in data.items()}  # fmt: skip
+            if rows.size < steps.size:
+                data = {k: (v[0], v[1][rows], *v[2:]) if v[0][:1] == ("time",) else v
+                        for k, v in data.items()}  # fmt: skip
             if sink is None:
                 template = _template(system, data, block.time[rows], channels)
                 sink = (MemorySink(template, n_time) if path is None

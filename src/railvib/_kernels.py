@@ -481,12 +481,17 @@ def _compiled(function, **options):
     at once. A cold cache is announced at INFO on the ``railvib`` logger (the compile itself
     happens on the first call)."""
     import logging
+    import warnings
 
     import numba
+    from numba.core.errors import NumbaIRAssumptionWarning
 
     from ._jit import register
 
     register()
+    # numba's own pedantic check of its IR after inlining (``_vehicle_row``'s loop variable);
+    # it says nothing about the user's model, so it is not shown to them
+    warnings.filterwarnings("ignore", category=NumbaIRAssumptionWarning)
     if cache_is_cold(function):
         logging.getLogger("railvib").info(
             "compiling the %s kernel (first run only, ~30 s; `railvib compile` does it ahead)",

@@ -45,12 +45,19 @@ def _print_table(
 ) -> None:  # fmt: skip
     """Print ``rows`` (markup-safe text) as one table, or, where it cannot fit the console
     without cutting words, as a two-column table (column, value) per row."""
-    from rich.measure import Measurement
+    from rich.text import Text
 
-    table = _table(title, columns, numbers)
-    for row in rows:
-        table.add_row(*row)
-    if Measurement.get(console, console.options, table).minimum <= console.width:
+    def longest_word(cell: str) -> int:
+        return max((len(word) for word in Text.from_markup(cell).plain.split()), default=0)
+
+    # every column at least as wide as its longest word (header or cell), plus its padding of
+    # one space either side and the rule between columns: no word is folded
+    needed = sum(max(longest_word(cell) for cell in (escape(column), *(r[i] for r in rows)))
+                 for i, column in enumerate(columns)) + 3 * len(columns) - 1  # fmt: skip
+    if needed <= console.width:
+        table = _table(title, columns, numbers)
+        for row in rows:
+            table.add_row(*row)
         console.print(table)
         return
     for row in rows:

@@ -27,38 +27,77 @@ and :func:`modal_track_structure` are the two steps on a layout.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import scipy.sparse as sp
 
 from ..errors import ModelError
 from ..track.structure import PhysicalModel, TrackLayout, TrackStructure
+from . import mode_cache
 from .links import GROUND, SparseRow, Triplets, unit_point
-from .mode_cache import cached_modes
+from .track_mirror import SYMMETRY_TOLERANCE, Mirror
 from .track_modes import mode_count, modes_below
 
 
-def _deck_point(layout: TrackLayout, offset: int, x: float, y: float) -> SparseRow:
-    phi = layout.deck.shapes(np.array([x]), np.array([y]))[0][0]
-    return offset + np.arange(phi.size), phi
+def seat_numbering(layout: TrackLayout) -> tuple[np.ndarray, np.ndarray, int]:
+    """Sleeper and ballast DOF of every seat (−1 where none) after the rail DOFs, and the
+    deck's first DOF (its modal coordinates come last)."""
+    n = layout.mesh.n_dofs * layout.lines
+    sleeper_dof = np.full(len(layout.seats), -1)
+    ballast_dof = np.full(len(layout.seats), -1)
+    for i, seat in enumerate(layout.seats):
+        extra = 0 if seat.support.sleepers is None else seat.support.sleepers.layers - 1
+        if extra >= 1:
+            sleeper_dof[i], n = n, n + 1
+        if extra >= 2:
+            ballast_dof[i], n = n, n + 1
+    return sleeper_dof, ballast_dof, n
+
+
+@dataclass(frozen=True)
+class DeckSamples:
+    """Everything the assembly reads of the deck: its shapes φ_d(x, y_line) at the seats on
+    the deck (``seat_shapes[i]``, zero rows elsewhere) and, per rail line, at the foundation's
+    Gauss points on it (``gauss_shapes[line]``, rows for ``gauss_on_deck[line]``)."""
+
+    seat_shapes: np.ndarray
+    gauss_on_deck: tuple[np.ndarray, ...]
+    gauss_shapes: tuple[np.ndarray, ...]
+
+
+def deck_samples(layout: TrackLayout) -> DeckSamples | None:
+    """The deck shapes where the track rests on it (:class:`DeckSamples`), or None without a
+    deck."""
+    deck = layout.deck
+    if deck is None:
+        return None
+    seats = layout.seats
+    seat_shapes = np.zeros((len(seats), deck.n_modes))
+    on, gauss_on, gauss_shapes = [], [], []
+    for line in range(layout.lines):
+        on = np.array([i for i, s in enumerate(seats) if s.on_bridge and s.rail == line], int)
+        if on.size:
+            x = np.array([seats[i].position for i in on])
+            seat_shapes[on] = deck.shapes(x, np.full(x.size, layout.lateral(line)))[0]
+        xg = layout.mesh.gauss_points()[0] if layout.foundation is not None else np.zeros(0)
+        inside = np.flatnonzero((xg >= 0.0) & (xg <= deck.length))
+        gauss_on.append(inside)
+        y = np.full(inside.size, layout.lateral(line))
+        gauss_shapes.append(deck.shapes(xg[inside], y)[0] if inside.size
+                            else np.zeros((0, deck.n_modes)))  # fmt: skip
+    return DeckSamples(seat_shapes, tuple(gauss_on), tuple(gauss_shapes))
 
 
 def assemble_track_layout(layout: TrackLayout) -> PhysicalModel:
     """Sparse M, C, K of rails, layers and deck (module docstring)."""
     mesh, f = layout.mesh, layout.factor
-    n_rail = mesh.n_dofs * layout.lines
     seats = layout.seats
-    layers = [0 if s.support.sleepers is None else s.support.sleepers.layers - 1 for s in seats]
-    sleeper_dof = np.full(len(seats), -1)
-    ballast_dof = np.full(len(seats), -1)
-    n = n_rail
-    for i, extra in enumerate(layers):
-        if extra >= 1:
-            sleeper_dof[i], n = n, n + 1
-        if extra >= 2:
-            ballast_dof[i], n = n, n + 1
-    deck_offset = n
+    sleeper_dof, ballast_dof, deck_offset = seat_numbering(layout)
     n_deck = layout.deck.n_modes if layout.deck is not None else 0
-    n += n_deck
+    n = deck_offset + n_deck
+    samples = deck_samples(layout)
+    deck_index = deck_offset + np.arange(n_deck)
     m, c, k = Triplets(), Triplets(), Triplets()
 
     dofs, ke, me = mesh.element_matrices(f * layout.rail.bending_stiffness,
@@ -67,16 +106,13 @@ def assemble_track_layout(layout: TrackLayout) -> PhysicalModel:
         k.blocks(dofs + line * mesh.n_dofs, ke)
         m.blocks(dofs + line * mesh.n_dofs, me)
     if n_deck:
-        deck_index = deck_offset + np.arange(n_deck)
         omega, zeta = layout.deck.circular_frequencies, layout.deck.damping_ratios
         m.diagonal(deck_index, np.ones(n_deck))
         k.diagonal(deck_index, omega**2)
         c.diagonal(deck_index, 2 * zeta * omega)
 
-    def foundation(x: float, line: int, on_bridge: bool) -> SparseRow:
-        if on_bridge and layout.deck is not None:
-            return _deck_point(layout, deck_offset, x, layout.lateral(line))
-        return GROUND
+    def seat_foundation(i: int) -> SparseRow:
+        return (deck_index, samples.seat_shapes[i]) if seats[i].on_bridge and n_deck else GROUND
 
     def link(a: SparseRow, b: SparseRow, stiffness: float, damping: float) -> None:
         k.link(a, b, stiffness)
@@ -87,7 +123,7 @@ def assemble_track_layout(layout: TrackLayout) -> PhysicalModel:
     seat_dofs, seat_weights, _, _ = mesh.interpolation(np.array([s.position for s in seats]))
     for i, seat in enumerate(seats):
         rail = (seat_dofs[i] + seat.rail * mesh.n_dofs, seat_weights[i])
-        ground = foundation(seat.position, seat.rail, seat.on_bridge)
+        ground = seat_foundation(i)
         pads, sleepers = seat.support.pads, seat.support.sleepers
         below = ground if sleepers is None else unit_point(sleeper_dof[i])
         link(rail, below, f * pads.stiffness, f * pads.damping)
@@ -109,11 +145,12 @@ def assemble_track_layout(layout: TrackLayout) -> PhysicalModel:
     if layout.foundation is not None:
         xg, wg = mesh.gauss_points()
         gdofs, gn, _, _ = mesh.interpolation(xg)
-        bridge_end = layout.deck.length if layout.deck is not None else -np.inf
         for line in range(layout.lines):
-            for x, w, index, weights in zip(xg, wg, gdofs, gn, strict=True):
+            deck_rows = {} if samples is None else dict(zip(
+                samples.gauss_on_deck[line].tolist(), samples.gauss_shapes[line], strict=True))
+            for g, (w, index, weights) in enumerate(zip(wg, gdofs, gn, strict=True)):
                 rail = (index + line * mesh.n_dofs, weights)
-                below = foundation(x, line, 0.0 <= x <= bridge_end)
+                below = (deck_index, deck_rows[g]) if g in deck_rows else GROUND
                 link(rail, below, f * layout.foundation.stiffness * w,
                      f * layout.foundation.damping * w)  # fmt: skip
 
@@ -139,6 +176,52 @@ def assemble_track_layout(layout: TrackLayout) -> PhysicalModel:
     )
 
 
+def track_mirror(physical: PhysicalModel) -> Mirror | None:
+    """The left–right swap of a two-rail track over its free DOFs
+    (:mod:`~railvib.assembly.track_mirror`), or None where the layout has no such symmetry:
+    one rail line, seats or supports that differ by rail, or a deck mode that is neither
+    symmetric nor antisymmetric at the points the track rests on."""
+    layout = physical.layout
+    if layout.lines != 2:
+        return None
+    n_rail = layout.mesh.n_dofs
+    partner, rail = np.arange(physical.n_dofs), np.arange(n_rail)
+    partner[rail], partner[rail + n_rail] = rail + n_rail, rail
+    sleeper_dof, ballast_dof, deck_offset = seat_numbering(layout)
+    right = {s.position: i for i, s in enumerate(layout.seats) if s.rail == 1}
+    left = [i for i, s in enumerate(layout.seats) if s.rail == 0]
+    if len(left) != len(right):
+        return None
+    for i in left:
+        j = right.get(layout.seats[i].position)
+        if j is None or (layout.seats[j].support, layout.seats[j].on_bridge) != (
+            layout.seats[i].support, layout.seats[i].on_bridge):  # fmt: skip
+            return None
+        for dof in (sleeper_dof, ballast_dof):
+            if dof[i] >= 0:
+                partner[dof[i]], partner[dof[j]] = dof[j], dof[i]
+    sign = np.ones(physical.n_dofs)
+    samples = deck_samples(layout)
+    if samples is not None:
+        mates = np.array([right[layout.seats[i].position] for i in left], dtype=int)
+        here = np.concatenate([samples.seat_shapes[np.array(left, dtype=int)],
+                               samples.gauss_shapes[0]])  # fmt: skip
+        there = np.concatenate([samples.seat_shapes[mates], samples.gauss_shapes[1]])
+        scale = SYMMETRY_TOLERANCE * np.max(np.abs(here), axis=0, initial=0.0)
+        for j in range(layout.deck.n_modes):
+            if np.all(np.abs(there[:, j] - here[:, j]) <= scale[j]):
+                continue
+            if not np.all(np.abs(there[:, j] + here[:, j]) <= scale[j]):
+                return None
+            sign[deck_offset + j] = -1.0
+    index = np.full(physical.n_dofs, -1)
+    index[physical.free] = np.arange(physical.free.size)
+    mapped = index[partner[physical.free]]
+    if np.any(mapped < 0):
+        return None
+    return Mirror(mapped, sign[physical.free])
+
+
 MAX_TRACK_EIGEN_MEMORY = 2e9
 """Largest memory (bytes) of the track's eigen-solution: ``TRACK_EIGEN_ARRAYS`` arrays of
 n × N doubles for n DOFs and N modes below the cut-off (the eigenvectors, the modes over the
@@ -146,10 +229,9 @@ full DOFs, the pad-force shapes and the solver's working copy)."""
 TRACK_EIGEN_ARRAYS = 4
 
 
-def modal_track_structure(physical: PhysicalModel, bridge_length: float) -> TrackStructure:
-    """The modes of ``physical`` up to its layout's ``cutoff_frequency``
-    (:func:`~railvib.assembly.track_modes.modes_below`, cached on disk by
-    :mod:`~railvib.assembly.mode_cache`)."""
+def _reduced(physical: PhysicalModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """ω, ζ and the modes over the full DOFs of ``physical`` up to its cut-off (module
+    docstring), after the memory guard."""
     layout = physical.layout
     k, m = physical.stiffness, physical.mass
     n = k.shape[0]
@@ -171,14 +253,39 @@ def modal_track_structure(physical: PhysicalModel, bridge_length: float) -> Trac
         raise ModelError(
             f"no track mode below cutoff_frequency = {layout.cutoff_frequency:.6g} Hz; raise it"
         )
-    values, vectors = cached_modes(k, m, limit, lambda: modes_below(k, m, limit))
+    values, vectors = modes_below(k, m, limit, mirror=track_mirror(physical))
     if values[0] <= 1e-9 * limit:
         raise ModelError("the track has a rigid-body motion (an unsupported rail or sleeper)")
     omega = np.sqrt(values)
     modal_damping = np.einsum("ij,ij->j", physical.damping @ vectors, vectors)
     modes = np.zeros((physical.n_dofs, values.size))
     modes[physical.free] = vectors
-    return TrackStructure(physical, omega, modal_damping / (2 * omega), modes, bridge_length)
+    return omega, modal_damping / (2 * omega), modes
+
+
+def _structure(layout: TrackLayout, bridge_length: float,
+               physical: PhysicalModel | None = None) -> TrackStructure:  # fmt: skip
+    """The :class:`TrackStructure` of ``layout`` (assembled unless ``physical`` is given),
+    read from the disk cache when it holds it (:mod:`~railvib.assembly.mode_cache`), else
+    reduced and stored there."""
+    cached = mode_cache.cache_folder() is not None
+    key = mode_cache.structure_key(layout, deck_samples(layout)) if cached else ""
+    stored = mode_cache.read(key, layout, physical) if cached else None
+    if stored is not None:
+        physical, omega, zeta, modes = stored
+    else:
+        physical = assemble_track_layout(layout) if physical is None else physical
+        omega, zeta, modes = _reduced(physical)
+        if cached:
+            mode_cache.write(key, physical, omega, zeta, modes)
+    return TrackStructure(physical, omega, zeta, modes, bridge_length)
+
+
+def modal_track_structure(physical: PhysicalModel, bridge_length: float) -> TrackStructure:
+    """The modes of ``physical`` up to its layout's ``cutoff_frequency``
+    (:func:`~railvib.assembly.track_modes.modes_below`, cached on disk by
+    :mod:`~railvib.assembly.mode_cache`)."""
+    return _structure(physical.layout, bridge_length, physical)
 
 
 def physical_track_model(
@@ -196,10 +303,9 @@ def track_structure(
     """The modal :class:`~railvib.track.TrackStructure` of :func:`physical_track_model` (modes
     up to the track's ``cutoff_frequency``); its ``bridge`` has the deck's length (the track's
     without one)."""
-    physical = physical_track_model(track, bridge, x_start, x_end)
-    deck, mesh = physical.layout.deck, physical.layout.mesh
-    length = deck.length if deck is not None else mesh.end - mesh.start
-    return modal_track_structure(physical, length)
+    layout = track.layout(bridge, x_start, x_end)
+    deck, mesh = layout.deck, layout.mesh
+    return _structure(layout, deck.length if deck is not None else mesh.end - mesh.start)
 
 
 __all__ = [

@@ -3,10 +3,13 @@
 
 The pencil is sparse (rails, sleepers and ballast link neighbours only; the deck's modal
 coordinates link every deck-borne seat) and the modes below the cut-off are a large share of
-the spectrum, so it is solved by *spectrum slicing*:
+the spectrum, so it is cut into independent pieces and each is solved by *spectrum slicing*:
 
-1. split the DOFs into the connected components of the pattern of K + M (the two rails on
-   plain ground are two independent problems with the same eigenvalues);
+1. with a :class:`~railvib.assembly.track_mirror.Mirror` (two identical rails), split the
+   DOFs into the symmetric and antisymmetric subspaces (exact: the pencil is block diagonal
+   in that basis); split each into the connected components of the pattern of K + M (the two
+   rails on plain ground are two independent problems); solve a piece whose K and M are
+   bitwise equal to an earlier one's (the second rail on the ground) once;
 2. count the eigenvalues below a shift σ by Sylvester's law of inertia: with the sparse
    factorisation ``P (K − σM) Pᵀ = L D Lᵀ`` (SuperLU in symmetric mode without off-diagonal
    pivots, so the row and column permutations agree and U = D Lᵀ), the number of negative
@@ -14,12 +17,14 @@ the spectrum, so it is solved by *spectrum slicing*:
    Problem*, 1998, §3.3; Ericsson & Ruhe 1980, the Sturm check of shift-invert Lanczos);
 3. bisect (0, λ_c] into slices of at most :data:`SLICE_MODES` eigenvalues by those counts;
 4. narrow every slice (a, b] by bisection while its eigenvalues all lie in one half, then
-   solve it by shift-invert Lanczos about its middle σ (``scipy.sparse.linalg.eigsh`` with
-   ``OPinv = (K − σM)⁻¹``), keep the eigenpairs in (a, b] and check that there are exactly as
-   many as the counts say; a slice that comes back short is solved again with spare Lanczos
-   vectors, then split, so no mode is missed silently.
+   solve it by shift-invert Lanczos about its middle σ in standard form: with the banded
+   Cholesky factor ``M = F Fᵀ`` (after reverse Cuthill–McKee) the pencil is
+   ``C = F⁻¹ K F⁻ᵀ`` and ``(C − σ)⁻¹ = Fᵀ (K − σM)⁻¹ F`` (``scipy.sparse.linalg.eigsh``, no
+   mass products in the Lanczos loop), φ = F⁻ᵀ y; keep the eigenpairs in (a, b] and check
+   that there are exactly as many as the counts say; a slice that comes back short is solved
+   again with spare Lanczos vectors, then split, so no mode is missed silently.
 
-Components of at most :data:`DENSE_DOFS` DOFs go to the dense ``scipy.linalg.eigh`` (as fast
+Pieces of at most :data:`DENSE_DOFS` DOFs go to the dense ``scipy.linalg.eigh`` (as fast
 or faster there, measured in ``benchmarks/bench_track_reduction.py``; it is also the reference
 the sparse path is tested against). Every mode is sign-fixed (its
 largest-magnitude entry positive) so the basis is the same on every run.
@@ -31,23 +36,29 @@ import numpy as np
 import scipy.linalg
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from scipy.sparse.csgraph import connected_components
+from scipy.sparse.csgraph import connected_components, reverse_cuthill_mckee
+from threadpoolctl import threadpool_limits
 
 from ..errors import ModelError
+from .track_mirror import Mirror
 
-SLICE_MODES = 40
+SLICE_MODES = 60
 """Most eigenvalues per spectrum slice: small slices keep each Lanczos run short (its cost grows
 with the square of the Lanczos vectors kept)."""
 DENSE_DOFS = 1500
-"""Components with at most this many DOFs are solved by the dense ``eigh``: the two break even
-at about 1500 DOFs on a 2-core machine (the modes below the cut-off are a third to a half of
-the spectrum, where Lanczos has little to gain on a small problem)."""
+"""Pieces with at most this many DOFs are solved by the dense ``eigh`` (see
+:data:`DENSE_DOFS` measurement in docs/theory/track.md): the modes below the cut-off are a
+third to a half of the spectrum, where Lanczos has little to gain on a small problem."""
 RETRIES = 4
 """Attempts per slice (none, then 8 or more spare Lanczos vectors, doubled each time) before
 it is split."""
 NARROWING = 12
 """Most halvings of a slice whose eigenvalues all lie in one half (an isolated deck mode in
 a wide gap) before it is solved."""
+BLAS_THREADS = 1
+"""BLAS threads while solving: the Lanczos steps make thousands of small BLAS calls, for which
+a second thread only waits (on a loaded 2-core machine 5–20× slower with two,
+``benchmarks/bench_track_reduction.py``)."""
 MAX_RESTARTS = 300
 """Implicit restarts of one Lanczos run before the attempt counts as failed."""
 
@@ -93,8 +104,42 @@ def _shift(stiffness, mass, sigma: float, scale: float) -> _Shift:
     raise ModelError(f"track eigenproblem: K − σM cannot be factorised near σ = {sigma:.6g} s⁻²")
 
 
-def _slice_modes(stiffness, mass, a: _Shift, b: _Shift, scale: float, start: np.ndarray):
-    """The eigenpairs in (a.σ, b.σ], or None if Lanczos did not return them all.
+class _MassFactor:
+    """``M = F Fᵀ`` with F = P L Pᵀ, L the banded Cholesky factor of M in reverse Cuthill–McKee
+    order P (``scipy.linalg.cholesky_banded``, LAPACK dpbtrf)."""
+
+    def __init__(self, mass: sp.csc_matrix) -> None:
+        n = mass.shape[0]
+        self.order = reverse_cuthill_mckee(sp.csr_matrix(mass), symmetric_mode=True)
+        lower = sp.tril(sp.csr_matrix(mass)[self.order][:, self.order]).tocoo()
+        band = np.zeros((int(np.max(lower.row - lower.col)) + 1, n))
+        band[lower.row - lower.col, lower.col] = lower.data
+        try:
+            self.band = scipy.linalg.cholesky_banded(band, lower=True)
+        except np.linalg.LinAlgError:
+            raise ModelError("the track's mass matrix is not positive definite") from None
+        offset, column = np.nonzero(self.band)
+        factor = sp.csr_matrix((self.band[offset, column], (column + offset, column)),
+                               shape=(n, n))  # fmt: skip
+        back = np.empty(n, dtype=int)
+        back[self.order] = np.arange(n)
+        self.factor = factor[back][:, back].tocsr()
+        self.transpose = self.factor.T.tocsr()
+
+    def back_substitute(self, y: np.ndarray) -> np.ndarray:
+        """F⁻ᵀ y (one banded triangular solve, LAPACK dtbtrs, for all columns)."""
+        z, info = scipy.linalg.lapack.dtbtrs(self.band, y[self.order], uplo="L", trans="T")
+        if info != 0:
+            raise ModelError("the track's mass matrix is singular")
+        out = np.empty_like(z)
+        out[self.order] = z
+        return out
+
+
+def _slice_modes(stiffness, mass, factor: _MassFactor, a: _Shift, b: _Shift, scale: float,
+                 start: np.ndarray):  # fmt: skip
+    """The eigenpairs (λ, y) of C = F⁻¹KF⁻ᵀ in (a.σ, b.σ], or None if Lanczos did not return
+    them all.
 
     The slice is first narrowed by bisection (at most :data:`NARROWING` halvings) while all its
     eigenvalues lie in one half, so that its middle σ sits among them; Lanczos about σ is then
@@ -110,13 +155,15 @@ def _slice_modes(stiffness, mass, a: _Shift, b: _Shift, scale: float, start: np.
         else:
             break
         centre = _shift(stiffness, mass, 0.5 * (a.sigma + b.sigma), scale)
-    inverse = spla.LinearOperator((n, n), matvec=centre.lu.solve, dtype=float)
+    solve, f, ft = centre.lu.solve, factor.factor, factor.transpose
+    inverse = spla.LinearOperator((n, n), matvec=lambda y: ft @ solve(f @ y), dtype=float)
+    pencil = spla.LinearOperator((n, n), matvec=lambda y: y, dtype=float)  # unused by mode 3
     spare = 0
     for _ in range(RETRIES):
         k = min(count + spare, n - 2)
         try:
-            values, vectors = spla.eigsh(stiffness, k=k, M=mass, sigma=centre.sigma,
-                                         which="LM", OPinv=inverse, v0=start, tol=0.0,
+            values, vectors = spla.eigsh(pencil, k=k, sigma=centre.sigma, which="LM",
+                                         OPinv=inverse, v0=start, tol=0.0,
                                          maxiter=MAX_RESTARTS)  # fmt: skip
         except spla.ArpackNoConvergence:
             values, vectors = np.zeros(0), np.zeros((n, 0))
@@ -139,13 +186,15 @@ def _component_modes(stiffness, mass, limit: float, dense_dofs: int):
         raise ModelError("the track has a rigid-body motion (an unsupported rail or sleeper) or a "
                          "negative stiffness")
     start = np.random.default_rng(0).standard_normal(n)  # the same Lanczos start every run
+    factor = _MassFactor(mass)
     values, vectors, pending = [], [], [(low, high)]
     while pending:
         a, b = pending.pop()
         count = b.below - a.below
         if count == 0:
             continue
-        found = _slice_modes(stiffness, mass, a, b, limit, start) if count <= SLICE_MODES else None
+        found = (_slice_modes(stiffness, mass, factor, a, b, limit, start)
+                 if count <= SLICE_MODES else None)  # fmt: skip
         if found is not None:
             values.append(found[0])
             vectors.append(found[1])
@@ -159,7 +208,7 @@ def _component_modes(stiffness, mass, limit: float, dense_dofs: int):
         pending += [(a, middle), (middle, b)]
     if not values:
         return np.zeros(0), np.zeros((n, 0))
-    return np.concatenate(values), np.concatenate(vectors, axis=1)
+    return np.concatenate(values), factor.back_substitute(np.concatenate(vectors, axis=1))
 
 
 def mode_count(stiffness, mass, limit: float) -> int:
@@ -168,23 +217,54 @@ def mode_count(stiffness, mass, limit: float) -> int:
     return _shift(k, m, limit, limit).below
 
 
-def modes_below(stiffness, mass, limit: float, dense_dofs: int = DENSE_DOFS):
+def _pieces(stiffness: sp.csr_matrix, mass: sp.csr_matrix, mirror: Mirror | None):
+    """Independent sub-pencils (basis B, Bᵀ K B, Bᵀ M B) with orthonormal, disjoint columns B
+    spanning all DOFs: the mirror's symmetric and antisymmetric subspaces (where it leaves K
+    and M unchanged), each split into connected components (steps 1 of the module
+    docstring)."""
+    n = stiffness.shape[0]
+    halves = [sp.identity(n, format="csc")]
+    if mirror is not None and mirror.leaves_unchanged(stiffness) and mirror.leaves_unchanged(mass):
+        halves = [q for q in mirror.bases() if q.shape[1]]
+    for basis in halves:
+        k = (basis.T @ stiffness @ basis).tocsr()
+        m = (basis.T @ mass @ basis).tocsr()
+        n_parts, label = connected_components(abs(k) + abs(m), directed=False)
+        for part in range(n_parts):
+            dofs = np.flatnonzero(label == part)
+            pick = np.ix_(dofs, dofs)
+            yield basis[:, dofs], k[pick], m[pick]
+
+
+def _fingerprint(k: sp.csr_matrix, m: sp.csr_matrix) -> bytes:
+    """The exact content of a sub-pencil (CSR arrays, duplicates summed, indices sorted)."""
+    parts = []
+    for matrix in (k, m):
+        matrix = matrix.copy()
+        matrix.sum_duplicates()
+        matrix.sort_indices()
+        parts += [np.array(matrix.shape), matrix.indptr.astype(np.int64),
+                  matrix.indices.astype(np.int64), matrix.data]  # fmt: skip
+    return b"|".join(np.ascontiguousarray(p).tobytes() for p in parts)
+
+
+def modes_below(stiffness, mass, limit: float, dense_dofs: int = DENSE_DOFS,
+                mirror: Mirror | None = None):  # fmt: skip
     """Every eigenpair (λ, φ), λ ≤ ``limit``, of ``K φ = λ M φ`` (sparse, M positive definite):
     λ ascending, ``φᵀMφ = 1``, each φ with its largest-magnitude entry positive (module
-    docstring; components of at most ``dense_dofs`` DOFs by the dense solver)."""
+    docstring; pieces of at most ``dense_dofs`` DOFs by the dense solver; ``mirror``: a
+    symmetry of the pencil to split it by, used only where it holds)."""
     stiffness, mass = sp.csr_matrix(stiffness), sp.csr_matrix(mass)
-    n = stiffness.shape[0]
-    pattern = abs(stiffness) + abs(mass)
-    n_parts, label = connected_components(pattern, directed=False)
+    solved: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
     values, vectors = [], []
-    for part in range(n_parts):
-        dofs = np.flatnonzero(label == part)
-        pick = np.ix_(dofs, dofs)
-        w, v = _component_modes(stiffness[pick], mass[pick], limit, dense_dofs)
-        full = np.zeros((n, w.size))
-        full[dofs] = v
-        values.append(w)
-        vectors.append(full)
+    with threadpool_limits(limits=BLAS_THREADS, user_api="blas"):
+        for basis, k, m in _pieces(stiffness, mass, mirror):
+            key = _fingerprint(k, m)
+            if key not in solved:
+                solved[key] = _component_modes(k, m, limit, dense_dofs)
+            w, y = solved[key]
+            values.append(w)
+            vectors.append(basis @ y)
     values, vectors = np.concatenate(values), np.concatenate(vectors, axis=1)
     order = np.argsort(values, kind="stable")
     values, vectors = values[order], vectors[:, order]

@@ -1,91 +1,153 @@
-"""Track reduction to modes: the dense ``eigh`` of the whole pencil (the method before the
-sliced solver) against the sliced solver (``railvib.assembly.track_modes.modes_below``, cold)
-and the disk cache (``railvib.assembly.mode_cache``), in one run, as ratios.
+"""Track reduction to modes, cold and from the disk cache: this tree against a baseline tree
+(and optionally the dense ``eigh`` of the whole pencil) in one run, as ratios.
 
 Cases: 150 m of two-rail ballasted track (60E1 on 120 MN/m pads, 150 kg half-sleepers on
-ballast and subgrade, cut-off 1 kHz) on the ground, and the same over a 25 m deck. The three
-methods alternate for ``--rounds`` rounds and the minimum of each is kept (the machine is
-shared). Also timed: the whole ``track_structure`` (layout, assembly, modes, modal damping)
-cold and with the modes cached. Run:
+ballast and subgrade, cut-off 1 kHz) on the ground, and the same over a 25 m deck. Each
+measurement is a fresh process on one tree (``PYTHONPATH=<tree>/src``; the trees alternate
+for ``--rounds`` rounds, and the minimum and maximum of each are reported: the machine is
+shared). Timed in that process, after one untimed warm-up call (imports, first-call costs):
 
-    python benchmarks/bench_track_reduction.py [--rounds 2] [--length 150]
+* ``modes cold``: the eigen-solve alone (``track_modes.modes_below`` on the assembled K, M,
+  with the track's mirror where the tree has one);
+* ``structure cold``: ``track_structure`` (layout, assembly, modes, modal damping) with the
+  cache off;
+* ``structure cached``: ``track_structure`` again with the cache on and the structure stored
+  (this tree: keyed by the description, no assembly; the baseline: keyed by K, M);
+* ``dense`` (``--dense``): ``scipy.linalg.eigh`` of the whole pencil (this tree only).
+
+Run:
+
+    python benchmarks/bench_track_reduction.py [--baseline PATH] [--rounds 2] [--dense]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import subprocess
+import sys
 import tempfile
 import time
+from pathlib import Path
 
-import numpy as np
-
-from railvib.assembly import mode_cache, physical_track_model, track_structure
-from railvib.assembly.track_modes import dense_modes_below, modes_below
-from railvib.bridges import SimplySupportedBeam
-from railvib.track import RailPads, RailsOnPads, Sleepers, Support
-
-TRACK = RailsOnPads(
-    support=Support(
-        pads=RailPads(stiffness=120e6, damping=50e3),
-        sleepers=Sleepers(mass=150.0, ballast_stiffness=100e6, ballast_damping=80e3,
-                          ballast_mass=300.0, subgrade_stiffness=80e6),
-    ),  # fmt: skip
-    cutoff_frequency=1000.0,
-)
-DECK = SimplySupportedBeam(span=25.0, modes=10, bending_stiffness=8.323e10, mass_per_length=1e4)
+HERE = Path(__file__).resolve()
+TREE = HERE.parents[1]
 
 
-def timed(run) -> tuple[float, object]:
+def _models(length: float):
+    from railvib.bridges import SimplySupportedBeam
+    from railvib.track import RailPads, RailsOnPads, Sleepers, Support
+
+    track = RailsOnPads(
+        support=Support(
+            pads=RailPads(stiffness=120e6, damping=50e3),
+            sleepers=Sleepers(mass=150.0, ballast_stiffness=100e6, ballast_damping=80e3,
+                              ballast_mass=300.0, subgrade_stiffness=80e6),
+        ),  # fmt: skip
+        cutoff_frequency=1000.0,
+    )
+    deck = SimplySupportedBeam(span=25.0, modes=10, bending_stiffness=8.323e10,
+                               mass_per_length=1e4)  # fmt: skip
+    return track, {
+        "ground": (None, 0.0, length),
+        "25 m deck": (deck, -0.5 * (length - deck.span), 0.5 * (length + deck.span)),
+    }
+
+
+def timed(run) -> float:
     start = time.perf_counter()
-    out = run()
-    return time.perf_counter() - start, out
+    run()
+    return time.perf_counter() - start
 
 
-def measure(deck, start: float, end: float, rounds: int) -> tuple[dict, str]:
-    """Minimum times of each method over ``rounds`` alternating rounds, and a summary line."""
-    model = physical_track_model(TRACK, deck, start, end)
+def worker(case: str, length: float, dense: bool) -> None:
+    """The measurements of one case in this process (module docstring); prints JSON."""
+    import numpy as np
+
+    from railvib.assembly import physical_track_model, track_structure
+    from railvib.assembly import track as assembly
+    from railvib.assembly.track_modes import dense_modes_below, modes_below
+
+    track, cases = _models(length)
+    deck, start, end = cases[case]
+    model = physical_track_model(track, deck, start, end)
     k, m = model.stiffness, model.mass
-    limit = (2 * np.pi * TRACK.cutoff_frequency) ** 2
-    best = dict.fromkeys(("dense", "sliced", "cached", "structure cold", "structure cached"),
-                         np.inf)  # fmt: skip
-    for _ in range(rounds):
-        t, (dense, _) = timed(lambda: dense_modes_below(k, m, limit))
-        best["dense"] = min(best["dense"], t)
-        t, (sliced, _) = timed(lambda: modes_below(k, m, limit))
-        best["sliced"] = min(best["sliced"], t)
-        os.environ["RAILVIB_TRACK_MODE_CACHE"] = "off"
-        t, _ = timed(lambda: track_structure(TRACK, deck, start, end))
-        best["structure cold"] = min(best["structure cold"], t)
-        del os.environ["RAILVIB_TRACK_MODE_CACHE"]
-        mode_cache.cached_modes(k, m, limit, lambda: modes_below(k, m, limit))  # stored
-        t, _ = timed(lambda: mode_cache.cached_modes(k, m, limit, lambda: None))
-        best["cached"] = min(best["cached"], t)
-        t, _ = timed(lambda: track_structure(TRACK, deck, start, end))
-        best["structure cached"] = min(best["structure cached"], t)
-    error = np.max(np.abs(np.sqrt(sliced / dense) - 1))
-    line = (f"{end - start:g} m two-rail ballasted track, {k.shape[0]} DOFs, {sliced.size} "
-            f"modes below 1 kHz (dense {dense.size}; largest frequency difference "
-            f"{error:.1e}); minima of {rounds} rounds")  # fmt: skip
-    return best, line
+    limit = (2 * np.pi * track.cutoff_frequency) ** 2
+    mirror = getattr(assembly, "track_mirror", None)
+    extra = {} if mirror is None else {"mirror": mirror(model)}
+
+    def solve():
+        return modes_below(k, m, limit, **extra)
+
+    out = {"dofs": int(k.shape[0])}
+    os.environ["RAILVIB_TRACK_MODE_CACHE"] = "off"
+    solve()  # warm-up
+    out["modes cold"] = timed(solve)
+    out["structure cold"] = timed(lambda: track_structure(track, deck, start, end))
+    del os.environ["RAILVIB_TRACK_MODE_CACHE"]
+    with tempfile.TemporaryDirectory(prefix="railvib-bench-cache-") as folder:
+        os.environ["RAILVIB_CACHE_DIR"] = folder
+        structure = track_structure(track, deck, start, end)  # stored
+        out["structure cached"] = timed(lambda: track_structure(track, deck, start, end))
+    out["modes"] = structure.n_modes
+    if dense:
+        values = []
+        out["dense"] = timed(lambda: values.append(dense_modes_below(k, m, limit)[0]))
+        difference = np.sqrt(values[0]) / structure.circular_frequencies - 1
+        out["largest frequency difference to dense"] = float(np.max(np.abs(difference)))
+    print(json.dumps(out))
+
+
+def measure(tree: Path, case: str, length: float, dense: bool) -> dict:
+    env = dict(os.environ, PYTHONPATH=str(tree / "src"))
+    command = [sys.executable, str(HERE), "--worker", case, "--length", str(length)]
+    done = subprocess.run(command + (["--dense"] if dense else []), env=env,
+                          capture_output=True, text=True, check=False)  # fmt: skip
+    lines = [line for line in done.stdout.splitlines() if line.startswith("{")]
+    if done.returncode != 0 or not lines:
+        raise RuntimeError(f"{tree}: {done.stderr.strip()[-2000:]}")
+    return json.loads(lines[-1])
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", type=Path, help="a baseline tree (a git worktree)")
     parser.add_argument("--rounds", type=int, default=2, help="alternating rounds")
     parser.add_argument("--length", type=float, default=150.0, help="track length (m)")
+    parser.add_argument("--dense", action="store_true", help="also time dense eigh")
+    parser.add_argument("--worker", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    os.environ["RAILVIB_CACHE_DIR"] = tempfile.mkdtemp(prefix="railvib-bench-cache-")
-    length = args.length
-    cases = {
-        "ground": (None, 0.0, length),
-        "25 m deck": (DECK, -0.5 * (length - DECK.span), 0.5 * (length + DECK.span)),
-    }
-    for name, (deck, start, end) in cases.items():
-        best, line = measure(deck, start, end, args.rounds)
-        print(f"{name}: {line}")
-        for key, value in best.items():
-            print(f"  {key:17s} {value:8.3f} s   {best['dense'] / value:7.1f}x faster than dense")
+    if args.worker:
+        worker(args.worker, args.length, args.dense)
+        return
+    trees = {"this tree": TREE} | ({"baseline": args.baseline} if args.baseline else {})
+    timings = ("modes cold", "structure cold", "structure cached", "dense")
+    for case in _models(args.length)[1]:
+        runs: dict[str, list[dict]] = {label: [] for label in trees}
+        for round_ in range(args.rounds):
+            for label, tree in trees.items():
+                dense = args.dense and label == "this tree" and round_ == 0
+                runs[label].append(measure(tree, case, args.length, dense))
+        first = runs["this tree"][0]
+        print(f"{case}: {args.length:g} m two-rail ballasted track, {first['dofs']} DOFs, "
+              f"{first['modes']} modes below 1 kHz; min–max of {args.rounds} rounds")  # fmt: skip
+        if "largest frequency difference to dense" in first:
+            print(f"  largest frequency difference to dense eigh "
+                  f"{first['largest frequency difference to dense']:.1e}")  # fmt: skip
+        for name in timings:
+            cells = []
+            for label in trees:
+                values = [r[name] for r in runs[label] if name in r]
+                if values:
+                    cells.append(f"{label} {min(values):7.3f}–{max(values):7.3f} s")
+            if "baseline" in trees and name != "dense":
+                ratio = min(r[name] for r in runs["baseline"]) / min(
+                    r[name] for r in runs["this tree"]
+                )
+                cells.append(f"{ratio:6.1f}x faster")
+            if cells:
+                print(f"  {name:17s} " + "   ".join(cells))
 
 
 if __name__ == "__main__":

@@ -45,10 +45,10 @@ from .track_mirror import Mirror
 SLICE_MODES = 60
 """Most eigenvalues per spectrum slice: small slices keep each Lanczos run short (its cost grows
 with the square of the Lanczos vectors kept)."""
-DENSE_DOFS = 1500
-"""Pieces with at most this many DOFs are solved by the dense ``eigh`` (see
-:data:`DENSE_DOFS` measurement in docs/theory/track.md): the modes below the cut-off are a
-third to a half of the spectrum, where Lanczos has little to gain on a small problem."""
+DENSE_DOFS = 600
+"""Pieces with at most this many DOFs are solved by the dense ``eigh``: one rail of ballasted
+track at 1 kHz (half its spectrum wanted), one BLAS thread, CPU seconds dense / sliced: 0.03 /
+0.06 at 310 DOFs, 0.14 / 0.14 at 610, 0.45 / 0.38 at 1012, 1.5 / 0.75 at 1510."""
 RETRIES = 4
 """Attempts per slice (none, then 8 or more spare Lanczos vectors, doubled each time) before
 it is split."""
@@ -175,10 +175,10 @@ def _slice_modes(stiffness, mass, factor: _MassFactor, a: _Shift, b: _Shift, sca
 
 
 def _component_modes(stiffness, mass, limit: float, dense_dofs: int):
-    """Eigenpairs λ ≤ ``limit`` of one connected component: dense up to ``dense_dofs`` DOFs,
-    else by spectrum slicing."""
+    """Eigenpairs λ ≤ ``limit`` of one piece: dense up to ``dense_dofs`` DOFs (and always for
+    a piece too small for Lanczos to return a whole slice), else by spectrum slicing."""
     n = stiffness.shape[0]
-    if n <= dense_dofs:
+    if n <= max(dense_dofs, 2 * SLICE_MODES):
         return dense_modes_below(stiffness, mass, limit)
     stiffness, mass = stiffness.tocsc(), mass.tocsc()
     low, high = _shift(stiffness, mass, 0.0, limit), _shift(stiffness, mass, limit, limit)

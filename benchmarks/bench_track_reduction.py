@@ -5,7 +5,9 @@ Cases: 150 m of two-rail ballasted track (60E1 on 120 MN/m pads, 150 kg half-sle
 ballast and subgrade, cut-off 1 kHz) on the ground, and the same over a 25 m deck. Each
 measurement is a fresh process on one tree (``PYTHONPATH=<tree>/src``; the trees alternate
 for ``--rounds`` rounds, and the minimum and maximum of each are reported: the machine is
-shared). Timed in that process, after one untimed warm-up call (imports, first-call costs):
+shared; the CPU seconds of the process, all its threads, are reported beside the wall time,
+as they depend less on the other jobs). Timed in that process, after one untimed warm-up call
+(imports, first-call costs):
 
 * ``modes cold``: the eigen-solve alone (``track_modes.modes_below`` on the assembled K, M,
   with the track's mirror where the tree has one);
@@ -55,10 +57,11 @@ def _models(length: float):
     }
 
 
-def timed(run) -> float:
-    start = time.perf_counter()
+def timed(run) -> tuple[float, float]:
+    """Wall and CPU seconds (``process_time``: every thread of the process) of ``run()``."""
+    start, cpu = time.perf_counter(), time.process_time()
     run()
-    return time.perf_counter() - start
+    return time.perf_counter() - start, time.process_time() - cpu
 
 
 def worker(case: str, length: float, dense: bool) -> None:
@@ -140,14 +143,16 @@ def main() -> None:
             for label in trees:
                 values = [r[name] for r in runs[label] if name in r]
                 if values:
-                    cells.append(f"{label} {min(values):7.3f}–{max(values):7.3f} s")
+                    wall, cpu = (sorted(v[i] for v in values) for i in (0, 1))
+                    cells.append(f"{label} {wall[0]:6.3f}–{wall[-1]:6.3f} s "
+                                 f"(cpu {cpu[0]:6.3f}–{cpu[-1]:6.3f})")  # fmt: skip
             if "baseline" in trees and name != "dense":
-                ratio = min(r[name] for r in runs["baseline"]) / min(
-                    r[name] for r in runs["this tree"]
+                ratio = min(r[name][0] for r in runs["baseline"]) / min(
+                    r[name][0] for r in runs["this tree"]
                 )
-                cells.append(f"{ratio:6.1f}x faster")
+                cells.append(f"{ratio:5.1f}x faster")
             if cells:
-                print(f"  {name:17s} " + "   ".join(cells))
+                print(f"  {name:16s} " + "  ".join(cells))
 
 
 if __name__ == "__main__":

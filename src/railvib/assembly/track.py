@@ -12,17 +12,20 @@ over q_d), adding
     K += k (a − b)(a − b)ᵀ,    C += c (a − b)(a − b)ᵀ,
 
 assembled once. The deck enters with M = I, K = diag(ω_d²), C = diag(2ζ_d ω_d). The modes of
-the whole, ``K Φ = M Φ Ω²`` with ``ΦᵀMΦ = I`` (by spectrum slicing,
-:mod:`railvib.assembly.track_modes`; cached on disk, :mod:`railvib.assembly.mode_cache`), up to
-a cut-off frequency,
-make it a :class:`~railvib.bridges.ModalBridge` whose shapes are the *rail* displacement at a
-wheel: the coupled solver runs unchanged. Damping: the physical dashpots are not proportional;
-the modal damping is the diagonal of ΦᵀCΦ, ``ζ_j = φ_jᵀCφ_j / (2ω_j)`` (the off-diagonal terms
-are dropped; exact for proportional damping, checked against the full model in the tests).
+the whole, ``K Φ = M Φ Ω²`` with ``ΦᵀMΦ = I`` (split by the track's mirror symmetry,
+:func:`track_mirror`, and solved by spectrum slicing, :mod:`railvib.assembly.track_modes`), up
+to a cut-off frequency, make it a :class:`~railvib.bridges.ModalBridge` whose shapes are the
+*rail* displacement at a wheel: the coupled solver runs unchanged. Damping: the physical
+dashpots are not proportional; the modal damping is the diagonal of ΦᵀCΦ,
+``ζ_j = φ_jᵀCφ_j / (2ω_j)`` (the off-diagonal terms are dropped; exact for proportional
+damping, checked against the full model in the tests).
 
 Entry points: :func:`track_structure` and :func:`physical_track_model` take a track model
 (``RailsOnPads``, ``RailsOnWinklerFoundation``) and the bridge; :func:`assemble_track_layout`
-and :func:`modal_track_structure` are the two steps on a layout.
+and :func:`modal_track_structure` are the two steps on a layout. The structure is cached on
+disk by the layout's description (:mod:`railvib.assembly.mode_cache`, keyed before assembly
+with :func:`deck_samples`), so :func:`track_structure` and :func:`modal_track_structure`
+neither assemble nor solve on a hit.
 """
 
 from __future__ import annotations
@@ -309,8 +312,12 @@ def track_structure(
 
 
 __all__ = [
+    "DeckSamples",
     "assemble_track_layout",
+    "deck_samples",
     "modal_track_structure",
     "physical_track_model",
+    "seat_numbering",
+    "track_mirror",
     "track_structure",
 ]

@@ -213,8 +213,8 @@ def static_modal_displacement(
     rows = max(1, SHAPE_BYTES // (8 * 4 * max(positions.shape[1], 1) * max(n, 1)))
     for start in range(0, positions.shape[0], rows):
         x = positions[start : start + rows]
-        phi = system.bridge.displacement_shapes(x.ravel(), system.lateral_of(x).ravel())
-        out[start : start + rows] = np.einsum("twj,w->tj", phi.reshape(x.shape + (n,)), loads)
+        phi = system.shapes_at_wheels(x, derivatives=False)
+        out[start : start + rows] = np.einsum("twj,w->tj", phi, loads)
     return -out / system.bridge.circular_frequencies**2
 
 

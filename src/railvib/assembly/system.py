@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from .._kernels import compiled_residual, coupled_residual
+from .._kernels import compiled_residual, compiled_shape_table, coupled_residual
 from ..bridges import ModalBridge
 from ..contracts import (
     NODAL,
@@ -331,15 +331,30 @@ class CoupledSystem:
         times = np.asarray(times, dtype=float)
         x = self.speed * times[:, None] - self.wheel_distance[None, :]
         if shapes:
-            shape = x.shape + (self.n_modes,)
-            lateral = self.lateral_of(x).ravel()
-            phi, dphi, ddphi = (a.reshape(shape) for a in self.bridge.shapes(x.ravel(), lateral))
+            phi, dphi, ddphi = self.shapes_at_wheels(x)
         else:
             phi = dphi = ddphi = np.zeros((times.size, 0, 0))
         return WheelPoints(times, x, phi, dphi, ddphi, *self.rail_profile_values(x),
                            self.modal_load(x), self.lateral_shapes_at(x),
                            self.rail_lateral_values(x), self.track_curvature_at(x),
                            self.vehicle_load(self.speed * np.asarray(times)))  # fmt: skip
+
+    def shapes_at_wheels(self, x: np.ndarray, derivatives: bool = True):
+        """φ, φ', φ'' (or φ alone), each (K, W, n), at the wheel positions ``x`` (K, W): by the
+        step loop's compiled evaluation where :attr:`wheel_shapes` has one (the same values
+        as the run's), else by the deck's shape functions."""
+        x = np.asarray(x, dtype=float)
+        orders = 3 if derivatives else 1
+        if self.wheel_shapes.kind == TABULATED:
+            lateral = self.lateral_of(x).ravel()
+            values = (self.bridge.shapes(x.ravel(), lateral) if derivatives
+                      else (self.bridge.displacement_shapes(x.ravel(), lateral),))  # fmt: skip
+            out = tuple(a.reshape(x.shape + (self.n_modes,)) for a in values)
+        else:
+            table = np.empty((x.shape[0], orders, x.shape[1], self.n_modes))
+            compiled_shape_table()(np.ascontiguousarray(x), self.wheel_shapes, table)
+            out = tuple(table[:, d] for d in range(orders))
+        return out if derivatives else out[0]
 
     # -- physics ------------------------------------------------------------------------
     def tangent_matrices(self, element_tangent: np.ndarray | None = None,

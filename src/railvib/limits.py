@@ -1,14 +1,19 @@
 """Limits on the size of a run, checked before any work: steps, recorded values, sampled rails,
 track length.
 
-A run of ``n`` steps records, per step, the integrator's states and every output channel
-(``record`` holds the integrator's blocks and their concatenation at once, so those count
-twice)::
+A run of ``n`` steps records, per step, every output channel once (``record`` folds the
+integrator's blocks into the channels one block at a time: the blocks and the energy balance's
+windows are a working set that does not grow with ``n``)::
 
-    values per step = 2 (3 n_y + 3 n_v + 3 n_w + 2 n_e) + 4 n_s + n_m + n_w + n_e + 9 n_r
+    values per step = 1 + 3 n_m + 3 n_v + 4 n_w + 4 n_e + 8 n_s + 9 n_r + 12 n_l
 
-(n_y unknowns, n_v vehicle DOFs, n_w wheels, n_e force elements, n_s deck stations, n_m modes,
-n_r rail stations with a track), 8 bytes each. A run is refused with a :class:`ModelError`,
+(n_m modes: modal displacement, velocity, acceleration; n_v vehicle DOFs: displacement,
+velocity, acceleration; n_w wheels: contact force, position, irregularity, contact loss; n_e
+force elements: force, deflection and up to two law channels; n_s deck stations: deflection,
+velocity, acceleration, static deflection and up to four lateral, twist and radial channels;
+n_r rail stations with a track: rail, pad and sleeper values on the axis and per rail; n_l
+wheel–rail links: shift, forces, creepages), 8 bytes each: at least the size of the recorded
+Dataset (tested on the examples). A run is refused with a :class:`ModelError`,
 before the first step, when
 
 * ``(n + 1) × values per step × 8 B`` exceeds ``solver.max_memory`` (default 2 GB), or
@@ -147,8 +152,7 @@ def check_extent(scenario, interval: tuple[float, float], last_wheel: float) -> 
 
 def values_per_step(system) -> int:
     """Recorded values per step of an assembled system (module docstring)."""
-    n_y, n_v = len(system.dof_names), len(system.vehicle_dofs)
-    n_w, n_e = len(system.wheel_names), len(system.element_names)
+    n_v, n_w, n_e = len(system.vehicle_dofs), len(system.wheel_names), len(system.element_names)
     rails = len(system.rail_stations) if system.track is not None else 0
-    return (2 * (3 * n_y + 3 * n_v + 3 * n_w + 2 * n_e) + 4 * len(system.stations)
-            + system.n_modes + n_w + n_e + 9 * rails)  # fmt: skip
+    return (1 + 3 * system.n_modes + 3 * n_v + 4 * n_w + 4 * n_e + 8 * len(system.stations)
+            + 9 * rails + 12 * system.rail.size)  # fmt: skip

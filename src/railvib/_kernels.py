@@ -7,8 +7,8 @@ integrator): one source, two executions. Their inputs and outputs are the named 
 * :func:`coupled_residual` -- R(y, ẏ, ÿ, t), see :mod:`railvib.assembly.system`;
 * :func:`effective_solve` -- S d = b by elimination + Woodbury, see
   :mod:`railvib.solvers.effective_operator`;
-* :func:`wheel_shapes` -- the mode shapes at the wheels in the step loop (sines, Hermite
-  elements);
+* :func:`railvib._wheel_shapes.wheel_shapes` -- the mode shapes at the wheels in the step loop
+  (sines, Hermite elements);
 * :func:`advance_block` -- HHT-α / Newmark steps over a block, see :mod:`railvib.solvers.newmark`.
 
 numba's on-disk cache is keyed on the file of the compiled function only; :func:`_compiled`
@@ -23,7 +23,8 @@ from functools import cache
 import numpy as np
 
 from ._jit import jitable
-from .contracts import SINE, TABULATED, step_scratch
+from ._wheel_shapes import shape_table, wheel_shapes
+from .contracts import TABULATED, step_scratch
 from .laws.dispatch import law_force, law_update, tangential_force
 
 MAX_CONTACT_ITERATIONS = 50
@@ -262,64 +263,6 @@ def effective_solve(b, shapes, sc, scratch, out):
 
 
 @jitable(inline="always")
-def wheel_shapes(t, v, ws, out):
-    """Write into ``out`` (3, W, n) φ, φ', φ'' of the modes at the wheels x_w = v t − d_w from
-    the closed form or nodal values of ``ws`` (:class:`~railvib.contracts.WheelShapes`, kind
-    SINE or NODAL); rows of wheels off ``ws.extent`` are zero."""
-    out[:, :, :] = 0.0
-    for w in range(ws.wheel_distance.size):
-        _shapes_at(w, v * t - ws.wheel_distance[w], ws, out)
-
-
-def shape_table(x, ws, out):
-    """Write into ``out`` (K, d, W, n) the first d of φ, φ', φ'' (d = 1 or 3) at the wheel
-    positions ``x`` (K, W), as the step loop evaluates them (:func:`wheel_shapes`): the
-    recorder's and the energy balance's shapes of a run."""
-    out[:] = 0.0
-    for k in range(x.shape[0]):
-        for w in range(x.shape[1]):
-            _shapes_at(w, x[k, w], ws, out[k])
-
-
-@jitable(inline="always")
-def _shapes_at(w, x, ws, out):
-    """Add into ``out[:, w]`` (rows d < out.shape[0] of φ, φ', φ'') the shapes at x of wheel w
-    (zero rows, left as they are, off ``ws.extent``)."""
-    if x < ws.extent[0] or x > ws.extent[1]:
-        return
-    n, orders = out.shape[2], out.shape[0]
-    if ws.kind == SINE:
-        for j in range(n):
-            k = ws.wave_numbers[j]
-            kx, a = k * x, ws.amplitude[w, j]
-            phi = a * np.sin(kx)
-            out[0, w, j] = phi
-            if orders > 1:
-                out[1, w, j], out[2, w, j] = a * k * np.cos(kx), -(k * k) * phi
-        return
-    nodes = ws.nodes
-    e = min(max(np.searchsorted(nodes, x, side="right") - 1, 0), nodes.size - 2)
-    h = nodes[e + 1] - nodes[e]
-    xi = min(max((x - nodes[e]) / h, 0.0), 1.0)
-    x2, x3 = xi * xi, xi * xi * xi
-    basis = ((1 - 3 * x2 + 2 * x3, h * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, h * (x3 - x2)),
-             ((6 * x2 - 6 * xi) / h, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / h,
-              3 * x2 - 2 * xi),
-             ((12 * xi - 6) / h**2, (6 * xi - 4) / h, (6 - 12 * xi) / h**2,
-              (6 * xi - 2) / h))  # fmt: skip
-    for line in range(ws.values.shape[0]):
-        c = ws.wheel_weight[w, line]
-        if c == 0.0:
-            continue
-        for a in range(4):
-            row = ws.element_dofs[line, e, a]
-            for d in range(orders):
-                f = c * basis[d][a]
-                for j in range(n):
-                    out[d, w, j] += f * ws.values[line, row, j]
-
-
-@jitable(inline="always")
 def _step_shapes(k, inputs, v, ws, out):
     """φ, φ', φ'' (3, W, n) at the wheels at step k: tabulated in ``inputs`` or evaluated
     into ``out``."""
@@ -454,7 +397,8 @@ def _kernel_sources_digest() -> str:
     from pathlib import Path
 
     here = Path(__file__).parent
-    files = [Path(__file__), here / "contracts.py", *sorted((here / "laws").glob("*.py"))]
+    files = [Path(__file__), here / "_wheel_shapes.py", here / "contracts.py",
+             *sorted((here / "laws").glob("*.py"))]
     digest = hashlib.sha256()
     for path in files:
         digest.update(path.read_bytes())

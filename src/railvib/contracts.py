@@ -100,7 +100,7 @@ TABULATED, SINE, NODAL = 0, 1, 2
 
 class WheelShapes(NamedTuple):
     """The deck's mode shapes φ_j, φ_j', φ_j'' at the wheels x_w = v t − d_w, evaluated in the
-    step loop (``railvib._kernels.wheel_shapes``); zero off ``extent``.
+    step loop (``railvib._wheel_shapes.wheel_shapes``); zero off ``extent``.
 
     * TABULATED: read from ``StepInputs.shapes`` (decks whose shapes are only callables);
     * SINE: φ_j = A_wj sin(k_j x), φ_j' = A_wj k_j cos(k_j x), φ_j'' = −k_j² φ_j;

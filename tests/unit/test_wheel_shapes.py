@@ -1,4 +1,4 @@
-"""The mode shapes the step kernel evaluates at the wheels (``railvib._kernels.wheel_shapes``,
+"""The mode shapes the step kernel evaluates at the wheels (``railvib._wheel_shapes.wheel_shapes``,
 issue 17) equal the deck's own shape functions (``ModalBridge.shapes``, NumPy).
 
 Reference: ``system.bridge.shapes(x, y)`` at the wheel positions of the same instants — the
@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import railvib as rv
-from railvib._kernels import wheel_shapes
+from railvib._wheel_shapes import wheel_shapes
 from railvib.contracts import NODAL, SINE, TABULATED
 from railvib.io.scenario_files import load_scenario
 

@@ -33,13 +33,18 @@ from .fields import speeds_in_si
 def coupled_batch_obstacle(scenario: Scenario) -> str | None:
     """Why the speeds of a scenario with coupled vehicles cannot take the batched coupled path
     (None when they can)."""
+    return scenario_obstacle(scenario) or system_obstacle(assemble(scenario))
+
+
+def scenario_obstacle(scenario: Scenario) -> str | None:
+    """What of a scenario the batched coupled path does not take, seen before assembly."""
     if scenario.bridge is None:
         return "there is no bridge"
     if scenario.track is not None:
         return "a track model's extent (and so its modes) depends on the speed"
     if scenario.solver.runge_kutta:
         return "Runge–Kutta runs are not stepped by the Newmark kernel"
-    return system_obstacle(assemble(scenario))
+    return None
 
 
 def system_obstacle(system: CoupledSystem) -> str | None:
@@ -87,8 +92,9 @@ def coupled_speed_summary(scenario: Scenario, speeds, cutoff_frequency: float | 
                           *, threads: int = 1) -> xr.Dataset:  # fmt: skip
     """The sweep summary of :func:`railvib.studies.sweep.case_summary` for every speed (m/s, or
     strings with units) of a scenario with coupled vehicles, from folded maxima (``threads``
-    speeds at a time; the results do not depend on it)."""
-    obstacle = coupled_batch_obstacle(scenario)
+    speeds at a time; the results do not depend on it). What the assembled systems do not
+    cover (:func:`system_obstacle`) is refused per speed, before it steps."""
+    obstacle = scenario_obstacle(scenario)
     if obstacle is not None:
         raise ModelError(f"this scenario cannot take the batched coupled path: {obstacle}")
     speeds = speeds_in_si(speeds)

@@ -59,15 +59,10 @@ def coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, out):
         u[rc.free[i]], ud[rc.free[i]], udd[rc.free[i]] = y[n + i], yd[n + i], ydd[n + i]
     for i in range(rc.rigid_wheel.size):
         w, d = rc.rigid_wheel[i], rc.rigid_dof[i]
-        z = zd = zdd = 0.0
-        for j in range(n):
-            z += shapes[0, w, j] * y[j]
-            zd += shapes[0, w, j] * yd[j] + v * shapes[1, w, j] * y[j]
-            zdd += (
-                shapes[0, w, j] * ydd[j]
-                + 2 * v * shapes[1, w, j] * yd[j]
-                + v * v * shapes[2, w, j] * y[j]
-            )
+        s0, s1, s2 = shapes[0, w], shapes[1, w], shapes[2, w]
+        z, s1y = _dot(s0, y), _dot(s1, y)
+        zd = _dot(s0, yd) + v * s1y
+        zdd = _dot(s0, ydd) + 2 * v * _dot(s1, yd) + v * v * _dot(s2, y)
         u[d], ud[d], udd[d] = (
             z + profile[k, 0, w],
             zd + v * profile[k, 1, w],
@@ -92,23 +87,26 @@ def coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, out):
                                     + _vehicle_row(rc, d, u, ud, udd))  # fmt: skip
     for i in range(rc.contact_wheel.size):
         w, d = rc.contact_wheel[i], rc.contact_dof[i]
-        gap, rate = u[d] - profile[k, 0, w], ud[d] - v * profile[k, 1, w]
-        for j in range(n):
-            gap -= shapes[0, w, j] * y[j]
-            rate -= shapes[0, w, j] * yd[j] + v * shapes[1, w, j] * y[j]
+        gap = u[d] - profile[k, 0, w] - _dot(shapes[0, w], y)
+        rate = ud[d] - v * profile[k, 1, w] - _dot(shapes[0, w], yd) - v * _dot(shapes[1, w], y)
         work.contact_gap[w], work.contact_rate[w] = gap, rate
         force[w] = -law_force(rc.contact_law[i], rc.contact_parameters, i, gap, rate)
     if rc.rail_wheel.size:  # (a call passes the contracts by value: skip it when empty)
         _rail_links(y, yd, u, ud, k, inputs, rc, work)
     lateral = inputs.lateral_shapes
     for j in range(n):
-        total = ydd[j] + rc.bridge_damping[j] * yd[j] + rc.bridge_stiffness[j] * y[j]
-        for w in range(force.size):
-            total += shapes[0, w, j] * force[w]
-        if rc.lateral_modes:
-            for c in range(rc.rail_wheel.size):
-                total += lateral[k, 0, rc.rail_wheel[c], j] * work.rail_force[c, 1]
-        out[j] = total - inputs.modal_load[k, j]
+        out[j] = (ydd[j] + rc.bridge_damping[j] * yd[j] + rc.bridge_stiffness[j] * y[j]
+                  - inputs.modal_load[k, j])  # fmt: skip
+    for w in range(force.size):  # + Φ_Wᵀ N, wheel by wheel (zero rows: wheels off the deck)
+        f = force[w]
+        if f != 0.0:
+            for j in range(n):
+                out[j] += shapes[0, w, j] * f
+    if rc.lateral_modes:
+        for c in range(rc.rail_wheel.size):
+            w, f = rc.rail_wheel[c], work.rail_force[c, 1]
+            for j in range(n):
+                out[j] += lateral[k, 0, w, j] * f
     for i in range(rc.free.size):
         d = rc.free[i]
         out[n + i] = (work.element_load[d] - rc.gravity[d] - inputs.vehicle_load[k, d]
@@ -178,16 +176,20 @@ def _rail_links(y, yd, u, ud, k, inputs, rc, work):
                                      + rc.rail_rows[c, 2, j] * mz)  # fmt: skip
 
 
-@jitable(inline="always")
-def effective_solve(b, shapes, sc, scratch, out):
-    """Write into ``out`` the d with S d = b, by the elimination and Woodbury identity of
-    :mod:`railvib.solvers.effective_operator` (``sc``: :class:`~railvib.contracts.
-    SolveConstants`; ``shapes``: (3, W, n) at the wheels; ``scratch``: a
-    :class:`~railvib.contracts.StepScratch`). Wheels off the deck (zero shape rows) drop
-    out of the r×r system, so its size is the number of coupled wheels on the deck."""
+@jitable
+def solve_factors(shapes, sc, scratch):
+    """Write into ``scratch`` (:class:`~railvib.contracts.StepScratch`) the factors of the
+    effective solve at the wheel shapes ``shapes`` (3, W, n) of :mod:`railvib.solvers.
+    effective_operator` that change with the step only: the wheels on the deck (zero shape
+    rows drop out of the r×r system, so its size r_on is the number of coupled wheels on the
+    deck), D⁻¹U, Vᵀ = Z Ξ and (I + Vᵀ D⁻¹ U)⁻¹. O(r_on² n) once per step; every solve of the
+    step (predictor, law iterations) reuses them (``sc``: :class:`~railvib.contracts.
+    SolveConstants`). A call, not inlined: inlined into :func:`advance_block` (numba 0.68)
+    its results were wrong once two wheels were on the deck, while the same source called, or
+    run as NumPy, was right (``tests/unit/test_integrator.py`` compares the two paths)."""
     n, speed, coupled, diagonal = sc.n_modes, sc.speed, sc.coupled, sc.diagonal
-    m, r = b.size - n, coupled.size
-    on = scratch.on  # positions (in ``coupled``) of the wheels on the deck
+    r = coupled.size
+    on = scratch.on
     n_on = 0
     for i in range(r):
         w = coupled[i]
@@ -196,70 +198,105 @@ def effective_solve(b, shapes, sc, scratch, out):
                 on[n_on] = i
                 n_on += 1
                 break
+    scratch.count[0], scratch.count[1] = n_on, 0
+    d_inv_u, vt = scratch.u[:n_on], scratch.v[:n_on]
+    for p in range(n_on):
+        w = coupled[on[p]]
+        for j in range(n):
+            d_inv_u[p, j] = shapes[0, w, j] / diagonal[j]
+    vt[:, :] = 0.0
+    for p in range(n_on):
+        for c in range(n_on):
+            w = coupled[on[c]]
+            z0, z1, z2 = sc.z[on[p], on[c]], sc.z[on[p], r + on[c]], sc.z[on[p], 2 * r + on[c]]
+            if z0 != 0.0 or z1 != 0.0 or z2 != 0.0:  # (else wheels of different vehicles)
+                z1, z2 = z1 * speed, z2 * speed**2
+                for j in range(n):
+                    vt[p, j] += (z0 * shapes[0, w, j] + z1 * shapes[1, w, j]
+                                 + z2 * shapes[2, w, j])  # fmt: skip
+    if n_on == 1:  # the scalar case, without BLAS's and LAPACK's call overheads
+        scalar = 1.0 + _dot(vt[0], d_inv_u[0])
+        scratch.inverse[0, 0] = 1.0 / scalar
+        scratch.count[1] = 0 if np.isfinite(scalar) else 1
+    elif n_on > 1:
+        capacitance = np.dot(vt, d_inv_u.T)  # Vᵀ D⁻¹ U
+        for p in range(n_on):
+            capacitance[p, p] += 1.0
+        if np.all(np.isfinite(capacitance)):
+            scratch.inverse[:n_on, :n_on] = np.linalg.inv(capacitance)
+        else:
+            scratch.count[1] = 1  # reported by the integrator as a NumericalError
+
+
+@jitable(inline="always")
+def _dot(a, b):
+    """Σ_j a_j b_j over the entries of the 1-D array a (b may be longer: a state y whose first
+    n entries are the modes); BLAS above 32 terms, a loop below (the call costs more)."""
+    if a.size > 32:
+        return np.dot(a, b[: a.size])
+    total = 0.0
+    for i in range(a.size):
+        total += a[i] * b[i]
+    return total
+
+
+@jitable(inline="always")
+def effective_solve(b, shapes, sc, scratch, out):
+    """Write into ``out`` the d with S d = b, by the elimination and Woodbury identity of
+    :mod:`railvib.solvers.effective_operator`, with the step's factors in ``scratch`` (written
+    by :func:`solve_factors` for these ``shapes``): O(r_on n) per solve."""
+    n, speed, coupled, diagonal = sc.n_modes, sc.speed, sc.coupled, sc.diagonal
+    m, r = b.size - n, coupled.size
+    n_on, on = scratch.count[0], scratch.on
     g = scratch.g  # (H S_ff⁻¹) b_f
     for i in range(r):
         g[i] = 0.0
-        for a in range(sc.coupling_start[i], sc.coupling_start[i + 1]):
-            g[i] += sc.coupling_value[a] * b[n + sc.coupling_column[a]]
+        for e in range(sc.coupling_start[i], sc.coupling_start[i + 1]):
+            g[i] += sc.coupling_value[e] * b[n + sc.coupling_column[e]]
     d_inv_c = scratch.c  # D⁻¹ (b_q − Φ_Wᵀ g)
     for j in range(n):
-        total = b[j]
-        for a in range(n_on):
-            total -= shapes[0, coupled[on[a]], j] * g[on[a]]
-        d_inv_c[j] = total / diagonal[j]
-    vt = scratch.v[:n_on]  # Vᵀ = Z Ξ, on-deck rows
-    vt[:, :] = 0.0
-    for a in range(n_on):
-        for c in range(n_on):
-            w = coupled[on[c]]
-            z0, z1, z2 = sc.z[on[a], on[c]], sc.z[on[a], r + on[c]], sc.z[on[a], 2 * r + on[c]]
-            if z0 == 0.0 and z1 == 0.0 and z2 == 0.0:
-                continue  # wheels of different vehicles: exact zeros
-            for j in range(n):
-                vt[a, j] += (
-                    z0 * shapes[0, w, j]
-                    + z1 * speed * shapes[1, w, j]
-                    + z2 * speed**2 * shapes[2, w, j]
-                )
-    small = scratch.small[:n_on, :n_on]  # I + Vᵀ D⁻¹ U
-    rhs = scratch.rhs[:n_on]
-    for a in range(n_on):
-        rhs[a] = 0.0
-        for c in range(n_on):
-            small[a, c] = 1.0 if a == c else 0.0
-    for a in range(n_on):
+        d_inv_c[j] = b[j]
+    for p in range(n_on):
+        w, factor = coupled[on[p]], g[on[p]]
         for j in range(n):
-            rhs[a] += vt[a, j] * d_inv_c[j]
-            for c in range(n_on):
-                small[a, c] += vt[a, j] * shapes[0, coupled[on[c]], j] / diagonal[j]
-    if not (np.all(np.isfinite(small)) and np.all(np.isfinite(rhs))):
-        out[:] = np.nan  # reported by the integrator as a NumericalError
-        return
-    if n_on == 1:
-        x = rhs / small[0, 0]  # the scalar case, without LAPACK's call overhead
-    else:
-        x = np.linalg.solve(small, rhs) if n_on else rhs
+            d_inv_c[j] -= shapes[0, w, j] * factor
     for j in range(n):
-        total = d_inv_c[j]
-        for c in range(n_on):
-            total -= shapes[0, coupled[on[c]], j] / diagonal[j] * x[c]
-        out[j] = total
+        d_inv_c[j] /= diagonal[j]
+        out[j] = d_inv_c[j]
+    # (inlined into the step: no early return, and no names of the step's variables)
+    d_inv_u, vt, inverse, vt_c = scratch.u, scratch.v, scratch.inverse, scratch.rhs
+    finite = scratch.count[1] == 0
+    for p in range(n_on):
+        vt_c[p] = _dot(vt[p], d_inv_c)  # Vᵀ D⁻¹ c
+        finite = finite and np.isfinite(vt_c[p])
+    for c in range(n_on if finite else 0):  # D⁻¹c − D⁻¹U (I + Vᵀ D⁻¹ U)⁻¹ Vᵀ D⁻¹ c
+        x = 0.0
+        for p in range(n_on):
+            x += inverse[c, p] * vt_c[p]
+        for j in range(n):
+            out[j] -= d_inv_u[c, j] * x
     for i in range(m):  # u = S_ff⁻¹ b_f − (S_ff⁻¹ P) Ξ q, over the non-zero entries
         total = 0.0
-        for a in range(sc.inverse_start[i], sc.inverse_start[i + 1]):
-            total += sc.inverse_value[a] * b[n + sc.inverse_column[a]]
+        for e in range(sc.inverse_start[i], sc.inverse_start[i + 1]):
+            total += sc.inverse_value[e] * b[n + sc.inverse_column[e]]
         out[n + i] = total
+    modal = out[:n]
     for c in range(n_on):  # wheel by wheel: Ξ q at the wheel (φ, vφ', v²φ'' · q), then rows
         w, col = coupled[on[c]], on[c]
-        at0 = at1 = at2 = 0.0
-        for j in range(n):
-            at0 += shapes[0, w, j] * out[j]
-            at1 += shapes[1, w, j] * out[j]
-            at2 += shapes[2, w, j] * out[j]
-        for a in range(sc.response_start[col], sc.response_start[col + 1]):
-            i = sc.response_row[a]
-            out[n + i] -= (sc.s_ff_inv_p[i, col] * at0 + sc.s_ff_inv_p[i, r + col] * speed * at1
-                           + sc.s_ff_inv_p[i, 2 * r + col] * speed**2 * at2)  # fmt: skip
+        at0 = _dot(shapes[0, w], modal)
+        at1, at2 = speed * _dot(shapes[1, w], modal), speed**2 * _dot(shapes[2, w], modal)
+        for e in range(sc.response_start[col], sc.response_start[col + 1]):
+            i = sc.response_row[e]
+            out[n + i] -= (sc.s_ff_inv_p[i, col] * at0 + sc.s_ff_inv_p[i, r + col] * at1
+                           + sc.s_ff_inv_p[i, 2 * r + col] * at2)  # fmt: skip
+    if not finite:
+        out[:] = np.nan  # reported by the integrator as a NumericalError
+
+
+def solution(b, shapes, sc, scratch, out):
+    """:func:`solve_factors` then :func:`effective_solve`: one solve from Python."""
+    solve_factors(shapes, sc, scratch)
+    effective_solve(b, shapes, sc, scratch, out)
 
 
 @jitable(inline="always")
@@ -348,6 +385,7 @@ def advance_block(state, inputs, h, alpha, rc, sc, ws, work, outputs, maxima):
     scratch = step_scratch(rc.wheel_load.size, rc.n_modes)
     for k in range(inputs.time.size):
         shapes = _step_shapes(k, inputs, rc.speed, ws, scratch.shapes)
+        solve_factors(shapes, sc, scratch)
         for i in range(size):
             y_pred[i] = y[i] + h * yd[i] + h * h * (0.5 - beta) * ydd[i]
             yd_pred[i] = yd[i] + h * (1 - gamma) * ydd[i]
@@ -370,7 +408,8 @@ def advance_block(state, inputs, h, alpha, rc, sc, ws, work, outputs, maxima):
             sc, work, scratch,
         ):  # fmt: skip
             return -2 - k
-        coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, res)
+        if not rc.nonlinear or alpha != 0.0:  # (else the iterations' last evaluation was here)
+            coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, res)
         if recording:
             outputs.displacement[k], outputs.velocity[k], outputs.acceleration[k] = y, yd, ydd
             outputs.vehicle_displacement[k] = work.u
@@ -477,8 +516,8 @@ def compiled_residual():
 
 @cache
 def compiled_solve():
-    """``effective_solve`` compiled, for single solves from Python."""
-    return _compiled(effective_solve)
+    """``solution`` compiled, for single solves from Python."""
+    return _compiled(solution)
 
 
 @cache

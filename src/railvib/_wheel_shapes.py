@@ -63,9 +63,18 @@ def _shapes_at(w, x, ws, out):
         c = ws.wheel_weight[w, line]
         if c == 0.0:
             continue
-        for a in range(4):
-            row = ws.element_dofs[line, e, a]
-            for d in range(orders):
-                f = c * basis[d][a]
-                for j in range(n):
-                    out[d, w, j] += f * ws.values[line, row, j]
+        dofs, values = ws.element_dofs[line, e], ws.values[line]
+        r0, r1, r2, r3 = dofs[0], dofs[1], dofs[2], dofs[3]
+        f = (c * basis[0][0], c * basis[0][1], c * basis[0][2], c * basis[0][3])
+        if orders == 1:
+            for j in range(n):
+                out[0, w, j] += (f[0] * values[r0, j] + f[1] * values[r1, j]
+                                 + f[2] * values[r2, j] + f[3] * values[r3, j])  # fmt: skip
+            continue
+        g = (c * basis[1][0], c * basis[1][1], c * basis[1][2], c * basis[1][3])
+        s = (c * basis[2][0], c * basis[2][1], c * basis[2][2], c * basis[2][3])
+        for j in range(n):  # the element's four nodal rows, read once for the three orders
+            v0, v1, v2, v3 = values[r0, j], values[r1, j], values[r2, j], values[r3, j]
+            out[0, w, j] += f[0] * v0 + f[1] * v1 + f[2] * v2 + f[3] * v3
+            out[1, w, j] += g[0] * v0 + g[1] * v1 + g[2] * v2 + g[3] * v3
+            out[2, w, j] += s[0] * v0 + s[1] * v1 + s[2] * v2 + s[3] * v3

@@ -174,19 +174,23 @@ class StepScratch(NamedTuple):
     every array of a contract passed to a compiled call costs a reference count)."""
 
     shapes: np.ndarray  # (3, W, n) φ, φ', φ'' at the wheels at the current step (WheelShapes)
-    on: np.ndarray  # (W,) int: the effective solve's wheels on the deck, ...
-    g: np.ndarray  # (W,)
-    c: np.ndarray  # (n,)
-    v: np.ndarray  # (W, n)
-    small: np.ndarray  # (W, W)
-    rhs: np.ndarray  # (W,)
+    # the effective solve's factors at the current step (``_kernels.solve_factors``):
+    on: np.ndarray  # (W,) int: positions in SolveConstants.coupled of the wheels on the deck
+    count: np.ndarray  # (2,) int: [wheels on the deck r_on, 1 when the factors are not finite]
+    u: np.ndarray  # (W, n) D⁻¹U: φ_j(x_w) / D_j, rows of the wheels on the deck
+    v: np.ndarray  # (W, n) Vᵀ = Z Ξ, likewise
+    inverse: np.ndarray  # (W, W) (I + Vᵀ D⁻¹ U)⁻¹ (r_on × r_on)
+    g: np.ndarray  # (W,) per solve: (H S_ff⁻¹) b_f
+    c: np.ndarray  # (n,) per solve: D⁻¹ (b_q − Φ_Wᵀ g)
+    rhs: np.ndarray  # (W,) per solve: Vᵀ D⁻¹ c
 
 
 @jitable
 def step_scratch(n_wheels: int, n_modes: int) -> StepScratch:
     return StepScratch(np.zeros((3, n_wheels, n_modes)), np.zeros(n_wheels, dtype=np.int64),
-                       np.zeros(n_wheels), np.zeros(n_modes), np.zeros((n_wheels, n_modes)),
-                       np.zeros((n_wheels, n_wheels)), np.zeros(n_wheels))  # fmt: skip
+                       np.zeros(2, dtype=np.int64), np.zeros((n_wheels, n_modes)),
+                       np.zeros((n_wheels, n_modes)), np.zeros((n_wheels, n_wheels)),
+                       np.zeros(n_wheels), np.zeros(n_modes), np.zeros(n_wheels))  # fmt: skip
 
 
 class BlockOutputs(NamedTuple):

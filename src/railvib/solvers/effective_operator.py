@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._kernels import compiled_solve, effective_solve
+from .._kernels import compiled_solve, solution
 from ..assembly import CoupledSystem, WheelPoints
 from ..contracts import SolveConstants, sparse_rows, step_scratch
 from ..errors import ModelError
@@ -110,7 +110,7 @@ class EffectiveOperator:
     def solve(self, points: WheelPoints, b: np.ndarray, *, compiled: bool = True) -> np.ndarray:
         """d with S d = b (``compiled=False``: the same kernel as plain Python)."""
         out = np.empty(b.size)
-        kernel = compiled_solve() if compiled else effective_solve
+        kernel = compiled_solve() if compiled else solution
         scratch = step_scratch(points.position.shape[-1], self.constants.n_modes)
         kernel(b, points.step_inputs().shapes[0], self.constants, scratch, out)
         return out

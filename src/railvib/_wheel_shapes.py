@@ -41,13 +41,19 @@ def _shapes_at(w, x, ws, out):
         return
     n, orders = out.shape[2], out.shape[0]
     if ws.kind == SINE:
+        base = ws.wave_numbers[0] * x if n else 0.0
+        s1, c1 = np.sin(base), np.cos(base)
+        sin_kx, cos_kx = s1, c1
         for j in range(n):
-            k = ws.wave_numbers[j]
-            kx, a = k * x, ws.amplitude[w, j]
-            phi = a * np.sin(kx)
+            k, a = ws.wave_numbers[j], ws.amplitude[w, j]
+            if not ws.harmonic:
+                sin_kx, cos_kx = np.sin(k * x), np.cos(k * x)
+            phi = a * sin_kx
             out[0, w, j] = phi
             if orders > 1:
-                out[1, w, j], out[2, w, j] = a * k * np.cos(kx), -(k * k) * phi
+                out[1, w, j], out[2, w, j] = a * k * cos_kx, -(k * k) * phi
+            if ws.harmonic:  # sin, cos of (j + 2) k_0 x
+                sin_kx, cos_kx = sin_kx * c1 + cos_kx * s1, cos_kx * c1 - sin_kx * s1
         return
     nodes = ws.nodes
     e = min(max(np.searchsorted(nodes, x, side="right") - 1, 0), nodes.size - 2)

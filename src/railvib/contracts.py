@@ -103,13 +103,16 @@ class WheelShapes(NamedTuple):
     step loop (``railvib._wheel_shapes.wheel_shapes``); zero off ``extent``.
 
     * TABULATED: read from ``StepInputs.shapes`` (decks whose shapes are only callables);
-    * SINE: φ_j = A_wj sin(k_j x), φ_j' = A_wj k_j cos(k_j x), φ_j'' = −k_j² φ_j;
+    * SINE: φ_j = A_wj sin(k_j x), φ_j' = A_wj k_j cos(k_j x), φ_j'' = −k_j² φ_j; when
+      ``harmonic`` (k_j = (j + 1) k_0, as a simply supported span's), sin and cos of (j + 1) k_0 x
+      by the angle-addition recurrence from one sin and cos of k_0 x;
     * NODAL: cubic Hermite elements on ``nodes``, φ_j = Σ_l c_wl Σ_a N_a(ξ) V[l, e_la, j] over
       the lines l (the rails of a track, or a beam's bending and c_w = y_w times its torsion),
       N_a the Hermite functions of ``railvib.track.rail.hermite`` on the element holding x.
     """
 
     kind: int
+    harmonic: bool  # SINE with k_j = (j + 1) k_0 (relative 1e-12)
     wheel_distance: np.ndarray  # (W,) d_w
     extent: np.ndarray  # (2,) first and last x (m) where the shapes may be non-zero
     wave_numbers: np.ndarray  # (n,) k_j (SINE)

@@ -2,7 +2,8 @@
 issue 17) equal the deck's own shape functions (``ModalBridge.shapes``, NumPy).
 
 Reference: ``system.bridge.shapes(x, y)`` at the wheel positions of the same instants — the
-sine closed form of ``SineModes`` and the Hermite interpolation of ``TrackStructure.rail_shapes``
+sine closed form of ``SineModes`` (by the angle-addition recurrence for harmonic wave numbers,
+one sin and cos per mode otherwise) and the Hermite interpolation of ``TrackStructure.rail_shapes``
 and ``ContinuousBeam``'s nodal modes (with its torsion line weighted by y). Both evaluate the
 same formulas in another order of summation, so the tolerance is 1e-12 of the largest shape
 value. The instants include wheels before, on and past a deck (zero rows off ``extent``).
@@ -23,6 +24,7 @@ from railvib.io.scenario_files import load_scenario
 QUARTER = {"type": "quarter_car", "body_mass": 4000.0, "wheel_mass": 800.0, "stiffness": 1.2e6,
            "damping": 2e4}  # fmt: skip
 COACH = {"type": "coach_3d"}
+EXAMPLES = Path(__file__).parents[2] / "examples"
 
 
 def scenarios():
@@ -35,6 +37,11 @@ def scenarios():
                          "sleepers": {"mass": 150.0, "ballast_stiffness": 100e6}},
              "cutoff_frequency": 400.0}  # fmt: skip
     yield "sine", SINE, rv.Scenario(bridge=beam, train=[QUARTER], speed=30.0)
+    # 60 harmonics: the angle-addition recurrence's drift over j (k_j = j π / L)
+    yield "sine, 60 modes", SINE, rv.Scenario(bridge=beam | {"modes": 60}, train=[QUARTER],
+                                              speed=30.0)  # fmt: skip
+    # bending and torsion families share wave numbers: not harmonic, one sin/cos per mode
+    yield "sine, thin-walled", SINE, load_scenario(EXAMPLES / "wheelset_on_thin_walled_beam.yaml")
     yield "nodal beam", NODAL, rv.Scenario(bridge=continuous, train=[QUARTER], speed=30.0)
     twisting = continuous | {"torsional_stiffness": 2e9, "polar_mass_moment": 4000.0}
     yield "nodal beam, torsion", NODAL, rv.Scenario(bridge=twisting, train=[COACH], speed=30.0)
@@ -49,6 +56,7 @@ def test_kernel_shapes_equal_the_decks_shape_functions(name, kind, scenario):
     system = rv.assemble(scenario)
     shapes = system.wheel_shapes
     assert shapes.kind == kind
+    assert shapes.harmonic == (name in ("sine", "sine, 60 modes"))
     times = np.linspace(system.start_time, system.end_time, 41)
     reference = system.wheel_points_block(times)
     out = np.empty((3, len(system.wheel_names), system.n_modes))
@@ -65,5 +73,5 @@ def test_kernel_shapes_equal_the_decks_shape_functions(name, kind, scenario):
 
 
 def test_decks_with_only_shape_callables_stay_tabulated():
-    plate = load_scenario(Path(__file__).parents[2] / "examples" / "evripos.yaml")
+    plate = load_scenario(EXAMPLES / "evripos.yaml")
     assert rv.assemble(plate).wheel_shapes.kind == TABULATED  # a cable-stayed deck, no track

@@ -424,18 +424,23 @@ class CoupledSystem:
         if bridge.sine is not None:
             sine = bridge.sine
             amplitude = sine.amplitudes[None, :] + self.wheel_lateral[:, None] * sine.per_lateral
-            return WheelShapes(kind=SINE, extent=np.array([0.0, sine.length]), **common,
+            k = np.asarray(sine.wave_numbers, dtype=float)
+            harmonic = bool(k.size) and bool(np.allclose(k, k[0] * np.arange(1, k.size + 1),
+                                                         rtol=1e-12, atol=0.0))  # fmt: skip
+            return WheelShapes(kind=SINE, harmonic=harmonic,
+                               extent=np.array([0.0, sine.length]), **common,
                                **(empty | dict(wave_numbers=c(sine.wave_numbers, dtype=float),
                                                amplitude=c(amplitude, dtype=float))))  # fmt: skip
         if bridge.nodal is not None:
             nodal = bridge.nodal
-            return WheelShapes(kind=NODAL, extent=np.array(nodal.extent, dtype=float), **common,
+            return WheelShapes(kind=NODAL, harmonic=False,
+                               extent=np.array(nodal.extent, dtype=float), **common,
                                **(empty | dict(nodes=c(nodal.nodes, dtype=float),
                                                element_dofs=c(nodal.element_dofs, dtype=np.int64),
                                                values=c(nodal.values, dtype=float),
                                                wheel_weight=c(nodal.line_weights(
                                                    self.wheel_lateral), dtype=float))))  # fmt: skip
-        return WheelShapes(kind=TABULATED, extent=np.zeros(2), **common, **empty)
+        return WheelShapes(kind=TABULATED, harmonic=False, extent=np.zeros(2), **common, **empty)
 
     @cached_property
     def residual_constants(self) -> ResidualConstants:

@@ -52,7 +52,7 @@ from .assembly import CoupledSystem
 from .assembly.system import FORCE
 from .errors import ModelError, NumericalError
 from .laws import LAWS
-from .post.energy import SHAPE_BYTES, EnergyAccumulator, EnergyInputs
+from .post.energy import EnergyAccumulator, EnergyInputs, contact_weights
 from .solvers import StateStream
 
 __version__ = version("railvib")
@@ -206,16 +206,14 @@ def static_modal_displacement(
     system: CoupledSystem, positions: np.ndarray, loads: np.ndarray
 ) -> np.ndarray:
     """q_s = −Ω⁻² Σ_w φ(x_w) N_w: static modal response to wheel loads at ``positions``
-    (array ``(time, wheels)``), same modes as the dynamic run; ``SHAPE_BYTES``
-    (railvib.post.energy) of shapes at a time."""
-    n = system.n_modes
-    out = np.empty((positions.shape[0], n))
-    rows = max(1, SHAPE_BYTES // (8 * 4 * max(positions.shape[1], 1) * max(n, 1)))
-    for start in range(0, positions.shape[0], rows):
-        x = positions[start : start + rows]
-        phi = system.shapes_at_wheels(x, derivatives=False)
-        out[start : start + rows] = np.einsum("twj,w->tj", phi, loads)
-    return -out / system.bridge.circular_frequencies**2
+    (array ``(time, wheels)``), same modes as the dynamic run
+    (:meth:`CoupledSystem.wheel_contractions`)."""
+    return static_of(system, system.wheel_contractions(positions, loads=loads)[2])
+
+
+def static_of(system: CoupledSystem, load: np.ndarray) -> np.ndarray:
+    """q_s = −Ω⁻² g of the modal load g = Σ_w φ(x_w) N_w (time, mode)."""
+    return -load / system.bridge.circular_frequencies**2
 
 
 def rail_channels(system: CoupledSystem, stacked) -> tuple[dict[str, tuple], dict[str, tuple]]:
@@ -308,16 +306,15 @@ BLOCK_FIELDS = ("displacement", "velocity", "acceleration", "vehicle_displacemen
 
 
 def block_channels(system: CoupledSystem, block: dict[str, np.ndarray], station_shapes,
-                   static_loads: np.ndarray | None) -> tuple[dict, set[str]]:  # fmt: skip
+                   q_static: np.ndarray | None) -> tuple[dict, set[str]]:  # fmt: skip
     """(channels, law channels) of consecutive samples ``block`` (:data:`BLOCK_FIELDS`, leading
     time axis): every channel of the module docstring the system has but ``deck_shape``;
-    ``bridge_static_displacement`` only with ``static_loads`` (the wheel loads of the first
-    sample: the train starts at rest off the deck)."""
+    ``bridge_static_displacement`` only with ``q_static`` (the static modal response to the
+    wheel loads of the first sample, :func:`static_modal_displacement`: the train starts at
+    rest off the deck)."""
     structure, n = system.structure, system.n_modes
     q, qd, qdd = (block[name][:, :n] for name in ("displacement", "velocity", "acceleration"))
     force, positions = block["contact_force"], block["wheel_position"]
-    q_static = (None if static_loads is None
-                else static_modal_displacement(system, positions, static_loads))  # fmt: skip
     time_dof, time_wheel = ("time", "vehicle_dof"), ("time", "wheel")
     data = bridge_channels(q, qd, qdd, q_static, station_shapes) | {
         "bridge_modal_velocity": (("time", "mode"), qd,
@@ -345,8 +342,9 @@ def contact_loss(system: CoupledSystem, force: np.ndarray) -> np.ndarray:
     return (force <= 0.0) & (system.wheel_kind != FORCE)[None, :]
 
 
-def run_coords(system: CoupledSystem) -> dict[str, tuple]:
-    """The coordinates of a run's channels but ``time``."""
+def run_coords(system: CoupledSystem, deck: dict[str, tuple] | None = None) -> dict[str, tuple]:
+    """The coordinates of a run's channels but ``time`` (``deck``: the coordinates of
+    :func:`deck_shape_channels`, when at hand)."""
     coords = bridge_coords(system) | {
         "vehicle_dof": ("vehicle_dof", np.array(system.vehicle_dofs.names, dtype=str)),
         "wheel": ("wheel", np.array(system.wheel_names, dtype=str)),
@@ -356,8 +354,9 @@ def run_coords(system: CoupledSystem) -> dict[str, tuple]:
     couplings = coupling_names(system)
     if couplings:
         coords["coupling"] = ("coupling", np.array(couplings, dtype=str))
+    deck = deck_shape_channels(system)[1] if deck is None else deck
     return (coords | system.structure.coords(system.rail_stations)
-            | rail_channels(system, _no_samples(system))[1] | deck_shape_channels(system)[1])
+            | rail_channels(system, _no_samples(system))[1] | deck)
 
 
 def _no_samples(system: CoupledSystem):
@@ -380,12 +379,14 @@ def _selected(data: dict[str, tuple], channels: list[str] | None) -> dict[str, t
     return timed | fixed
 
 
-def _template(system: CoupledSystem, data: dict[str, tuple], times: np.ndarray,
-              channels: list[str] | None) -> xr.Dataset:
-    """The result's layout (:mod:`railvib.io.result_sinks`) from the first recorded samples'
-    channels ``data``, with the coordinates of the recorded dimensions; a name of
-    ``channels`` the run does not have raises :class:`ModelError` listing the ones it has."""
-    data = data | deck_shape_channels(system)[0]
+def _layout(system: CoupledSystem, data: dict[str, tuple],
+            channels: list[str] | None) -> tuple[dict[str, tuple], dict[str, tuple]]:  # fmt: skip
+    """(data, coords): the result's layout (:mod:`railvib.io.result_sinks`) from the first
+    recorded samples' channels ``data``, with the coordinates of the recorded dimensions but
+    ``time``; a name of ``channels`` the run does not have raises :class:`ModelError` listing
+    the ones it has."""
+    deck, deck_coords = deck_shape_channels(system)
+    data = data | deck
     absent = [name for name in channels or () if name not in data]
     if absent:
         raise ModelError(f"output.channels: {', '.join(map(repr, absent))} not recorded by this "
@@ -393,9 +394,19 @@ def _template(system: CoupledSystem, data: dict[str, tuple], times: np.ndarray,
                          title="unknown channel")  # fmt: skip
     data = _selected(data, channels)
     dims = {d for v in data.values() for d in v[0]}
-    coords = {k: v for k, v in run_coords(system).items() if v[0] in dims}
-    coords["time"] = ("time", times, {"units": "s"})
-    return xr.Dataset(data, coords=coords)
+    coords = {k: v for k, v in run_coords(system, deck_coords).items() if v[0] in dims}
+    return data, coords
+
+
+def wheel_terms(system: CoupledSystem, block, static_loads: np.ndarray | None):
+    """(on_modes, q_static, height) of a :class:`~railvib.solvers.StateBlock` from one
+    evaluation of the mode values at its wheels (:meth:`CoupledSystem.wheel_contractions`):
+    the energy balance's :attr:`~railvib.post.energy.EnergyInputs.on_modes` and ``height``,
+    and the static modal response to ``static_loads`` (None without them)."""
+    height, on_modes, static = system.wheel_contractions(
+        block.wheel_position, q=block.displacement[:, : system.n_modes],
+        weights=contact_weights(system, block.contact_force), loads=static_loads)  # fmt: skip
+    return on_modes, None if static is None else static_of(system, static), height
 
 
 def record(stream: StateStream, channels: list[str] | None = None, decimate: int = 1,
@@ -419,19 +430,19 @@ def record(stream: StateStream, channels: list[str] | None = None, decimate: int
     wants_static = channels is None or "bridge_static_displacement" in channels
     energy, sink, loads = EnergyAccumulator(system), None, None
     losses, drift = 0, np.zeros(len(system.vehicle_dofs))
-    n_time = (len(stream.times) - 1) // decimate + 1
+    times = stream.times[::decimate]
     written = 0
     try:
         for block in stream.blocks():
             if loads is None:
                 loads = block.contact_force[0].copy()
-            energy.add(EnergyInputs.of_block(block, system.n_modes))
+            on_modes, static, height = wheel_terms(system, block, loads if wants_static else None)
+            energy.add(EnergyInputs.of_block(block, system.n_modes, on_modes, height))
             losses += int(contact_loss(system, block.contact_force).sum())
             drift = np.maximum(drift, np.abs(block.vehicle_displacement).max(axis=0))
             steps = block.first_step + np.arange(block.time.size)
             fields = {name: getattr(block, name) for name in BLOCK_FIELDS}
-            data, laws = block_channels(system, fields, station_shapes,
-                                        loads if wants_static else None)  # fmt: skip
+            data, laws = block_channels(system, fields, station_shapes, static)
             _check_finite(data, block.time, steps, system, skip=laws)
             rows = np.flatnonzero(steps % decimate == 0)  # of the whole block's channels: the
             if not rows.size:  # same arithmetic as an undecimated run, so the same samples
@@ -440,9 +451,9 @@ def record(stream: StateStream, channels: list[str] | None = None, decimate: int
                 data = {k: (v[0], v[1][rows], *v[2:]) if v[0][:1] == ("time",) else v
                         for k, v in data.items()}  # fmt: skip
             if sink is None:
-                template = _template(system, data, block.time[rows], channels)
-                sink = (MemorySink(template, n_time) if path is None
-                        else FileSink(path, template, n_time))  # fmt: skip
+                layout = _layout(system, data, channels)
+                sink = (MemorySink(*layout, times) if path is None
+                        else FileSink(path, *layout, times))  # fmt: skip
             timed = [name for name in sink.timed if name != "time"]
             sink.write(written, {"time": block.time[rows]} | {k: data[k][1] for k in timed})
             written += rows.size

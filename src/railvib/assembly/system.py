@@ -51,6 +51,10 @@ from .tables import CurveTables, RailTables
 FORCE, RIGID, CONTACT = 0, 1, 2
 """Wheel kinds: a moving force (no DOF), a rigid constraint, a contact force law."""
 
+SHAPE_BYTES = 64 * 2**20
+"""Bytes of mode values at the wheels evaluated at once outside the step loop (bounds the
+working set of :meth:`CoupledSystem.wheel_contractions`)."""
+
 
 @dataclass(frozen=True)
 class WheelPoints:
@@ -355,6 +359,35 @@ class CoupledSystem:
             compiled_shape_table()(np.ascontiguousarray(x), self.wheel_shapes, table)
             out = tuple(table[:, d] for d in range(orders))
         return out if derivatives else out[0]
+
+    def wheel_contractions(self, x: np.ndarray, *, q: np.ndarray | None = None,
+                           weights: np.ndarray | None = None, loads: np.ndarray | None = None
+                           ) -> tuple[np.ndarray | None, ...]:  # fmt: skip
+        """(h, g, s): the mode values at the wheel positions ``x`` (K, W) contracted with the
+        modal coordinates ``q`` (K, n), with per-wheel weights ``weights`` (K, C, W) and with
+        fixed wheel loads ``loads`` (W,),
+
+            h_kw = φ(x_kw)ᵀ q_k  (K, W),  g_kc = Σ_w c_kcw φ(x_kw)  (K, C, n),
+            s_k = Σ_w N_w φ(x_kw)  (K, n),
+
+        each None where its argument is; φ from :meth:`shapes_at_wheels` without derivatives,
+        ``SHAPE_BYTES`` of them at a time (the rail under the wheels and the modal loads of
+        wheel forces: the energy balance and the static response)."""
+        k, wheels, n = x.shape[0], x.shape[1], self.n_modes
+        height = None if q is None else np.zeros((k, wheels))
+        weighted = None if weights is None else np.zeros((k, weights.shape[1], n))
+        loaded = None if loads is None else np.zeros((k, n))
+        rows = max(1, SHAPE_BYTES // (8 * max(wheels * n, 1)))
+        for start in range(0, k if wheels and n else 0, rows):
+            part = slice(start, start + rows)
+            phi = self.shapes_at_wheels(x[part], derivatives=False)  # (K, W, n)
+            if height is not None:
+                height[part] = np.matmul(phi, q[part][:, :, None])[:, :, 0]
+            if weighted is not None:
+                weighted[part] = np.matmul(weights[part], phi)
+            if loaded is not None:
+                loaded[part] = np.matmul(loads, phi)
+        return height, weighted, loaded
 
     # -- physics ------------------------------------------------------------------------
     def tangent_matrices(self, element_tangent: np.ndarray | None = None,

@@ -32,7 +32,7 @@ is the largest magnitude any term reaches, at least ``SCALE_FLOOR`` times the st
 gravity energies (a run where nothing moves).
 
 The terms are sums over the steps, so :class:`EnergyAccumulator` books them window by window
-(``CHUNK`` samples, each window starting from the last sample of the one before): a run is
+(:func:`window_samples`, each window starting from the last sample of the one before): a run is
 balanced while it streams (:func:`railvib.record`), in a working set bounded independently of
 its length, with the same windows whether the samples come from the integrator's blocks or from
 a recorded Dataset.
@@ -52,10 +52,13 @@ if TYPE_CHECKING:
     from ..assembly import CoupledSystem
 
 CHUNK = 2048
-"""Samples per window of the balance (the windows' edges do not depend on how samples arrive)."""
+"""Samples per window of the balance at most (:func:`window_samples`)."""
 
-SHAPE_BYTES = 64 * 2**20
-"""Bytes of mode-shape values at the wheels evaluated at once (bounds the working set)."""
+WINDOW_BYTES = 32 * 2**20
+"""Bytes of modal samples (q, q̇ and the contact forces' two modal loads) per window at most."""
+
+LATERAL_BYTES = 64 * 2**20
+"""Bytes of lateral deck shapes at the wheels evaluated at once (bounds the working set)."""
 
 SCALE_FLOOR = 1e-9
 """The energy scale is at least this fraction of the static strain and gravity energies."""
@@ -78,14 +81,18 @@ class EnergyInputs(NamedTuple):
     rail_force: np.ndarray  # (t, L, 3) of the tangential links: F_x, F_y, M_z
     element_force: np.ndarray  # (t, E)
     element_deflection: np.ndarray
+    height: np.ndarray  # φ(x_w)ᵀq (t, W): the deflected rail under the wheels, no profile
+    on_modes: np.ndarray  # (t, 2, n): −Σ_w N_w φ(x_w) of the moving forces, of the others
 
     @classmethod
-    def of_block(cls, block, n_modes: int) -> EnergyInputs:
-        """From an integrator's :class:`~railvib.solvers.StateBlock`."""
+    def of_block(cls, block, n_modes: int, on_modes: np.ndarray,
+                 height: np.ndarray) -> EnergyInputs:  # fmt: skip
+        """From an integrator's :class:`~railvib.solvers.StateBlock` and its wheel terms
+        (:meth:`CoupledSystem.wheel_contractions` with :func:`contact_weights`)."""
         return cls(block.time, block.vehicle_displacement, block.vehicle_velocity,
                    block.contact_force, block.displacement[:, :n_modes],
                    block.velocity[:, :n_modes], block.rail_force, block.element_force,
-                   block.element_deflection)  # fmt: skip
+                   block.element_deflection, height, on_modes)  # fmt: skip
 
     @classmethod
     def of_dataset(cls, ds: xr.Dataset, system: CoupledSystem, part: slice) -> EnergyInputs:
@@ -101,8 +108,31 @@ class EnergyInputs(NamedTuple):
                              at.contact_force_lateral.values, at.creep_moment.values], axis=-1)
         elements = ((at.element_force.values, at.element_deflection.values)
                     if system.element_names else (zeros, zeros))  # fmt: skip
-        return cls(t, at.vehicle_displacement.values, at.vehicle_velocity.values,
-                   at.contact_force.values, q, qd, rail, *elements)  # fmt: skip
+        force = at.contact_force.values
+        height, on_modes, _ = system.wheel_contractions(
+            system.wheel_positions(t[:, None]), q=q, weights=contact_weights(system, force))
+        return cls(t, at.vehicle_displacement.values, at.vehicle_velocity.values, force, q, qd,
+                   rail, *elements, height, on_modes)  # fmt: skip
+
+
+def contact_weights(system: CoupledSystem, force: np.ndarray) -> np.ndarray:
+    """(t, 2, W): −N_w on the moving forces (row 0) and on the wheels with a DOF (row 1), zero
+    elsewhere: the weights of :meth:`CoupledSystem.wheel_contractions` that give
+    :attr:`EnergyInputs.on_modes`."""
+    from ..assembly.system import FORCE
+
+    is_force = system.wheel_kind == FORCE
+    return np.stack([np.where(is_force, -force, 0.0), np.where(is_force, 0.0, -force)], axis=1)
+
+
+def window_samples(system: CoupledSystem) -> int:
+    """Samples per window of the balance of ``system``: ``CHUNK``, halved (down to 64) until
+    the window's 4 n modal values per sample fit ``WINDOW_BYTES``. It depends on the system
+    alone, so the windows' edges do not depend on how samples arrive."""
+    size = CHUNK
+    while size > 64 and size * 4 * 8 * system.n_modes > WINDOW_BYTES:
+        size //= 2
+    return size
 
 
 def needed_channels(system: CoupledSystem) -> list[str]:
@@ -153,35 +183,26 @@ def element_recoverable(system: CoupledSystem, e: int, force: np.ndarray,
     return recoverable_energy(system.element_law[e], system.element_parameters, e, deflection)
 
 
-def _at_wheels(system: CoupledSystem, times: np.ndarray, force: np.ndarray,
-               lateral_force: np.ndarray | None, q: np.ndarray):  # fmt: skip
-    """Part by part over time (``SHAPE_BYTES`` of shapes at a time): the rail height under the
-    wheels φᵀq + r (time, wheel), the generalised forces of the contact forces on the modes
-    −Φ(x)ᵀN per wheel kind (time, mode), of the tangential links' lateral forces, of the
-    prescribed modal loads, and the prescribed vehicle loads."""
-    from ..assembly.system import FORCE
-
+def _at_wheels(system: CoupledSystem, times: np.ndarray, lateral_force: np.ndarray | None):
+    """Part by part over time (``LATERAL_BYTES`` of lateral shapes at a time): the rail
+    profile r under the wheels (time, wheel), the generalised forces of the tangential links'
+    lateral forces on the modes, of the prescribed modal loads, and the prescribed vehicle
+    loads."""
     n = system.n_modes
-    rail = np.empty(force.shape)
-    on_modes = np.zeros((2,) + q.shape)  # [moving forces, wheels with a DOF]
-    rail_modes, modal_load = np.zeros(q.shape), np.zeros(q.shape)
+    profile = np.empty((times.size, len(system.wheel_names)))
+    rail_modes, modal_load = np.zeros((times.size, n)), np.zeros((times.size, n))
     vehicle_load = np.zeros((times.size, len(system.vehicle_dofs)))
-    is_force = system.wheel_kind == FORCE
-    rows = max(1, SHAPE_BYTES // (8 * 6 * max(force.shape[1], 1) * max(n, 1)))
+    rows = max(1, LATERAL_BYTES // (8 * 3 * max(profile.shape[1], 1) * max(n, 1)))
     for start in range(0, times.size, rows):
         part = slice(start, start + rows)
-        points = system.wheel_points_block(times[part])
-        phi = points.phi  # (t, W, n)
-        rail[part] = np.einsum("twj,tj->tw", phi, q[part]) + points.profile
-        loads = phi * force[part][:, :, None]
-        on_modes[0, part] = -loads[:, is_force].sum(axis=1)
-        on_modes[1, part] = -loads[:, ~is_force].sum(axis=1)
+        points = system.wheel_points_block(times[part], shapes=False)
+        profile[part] = points.profile
         if lateral_force is not None and points.lateral_shapes.shape[-1] == n and n:
             shapes = points.lateral_shapes[:, 0][:, system.rail.wheel]  # (t, L, n)
             rail_modes[part] = -np.einsum("tcj,tc->tj", shapes, lateral_force[part])
         modal_load[part] = points.modal_load
         vehicle_load[part] = points.vehicle_load
-    return rail, on_modes, rail_modes, modal_load, vehicle_load
+    return profile, rail_modes, modal_load, vehicle_load
 
 
 def window_terms(system: CoupledSystem, w: EnergyInputs) -> tuple[dict[str, np.ndarray],
@@ -206,19 +227,19 @@ def window_terms(system: CoupledSystem, w: EnergyInputs) -> tuple[dict[str, np.n
         "circulatory_work": -step_work(u @ skew.T, u),  # a non-symmetric K's skew part
     }
     lateral = w.rail_force[..., 1] if system.rail.size else None
-    rail, on_modes, rail_modes, modal_load, vehicle_load = _at_wheels(system, w.time, force,
-                                                                      lateral, q)  # fmt: skip
+    profile, rail_modes, modal_load, vehicle_load = _at_wheels(system, w.time, lateral)
+    rail, on_modes = w.height + profile, w.on_modes
     terms["vehicle_load_work"] = step_work(vehicle_load, u)
     omega, zeta = system.bridge.circular_frequencies, system.bridge.damping_ratios
     structure = 0.5 * (qd**2 + omega**2 * q**2).sum(axis=1)
     terms["structure_energy"] = structure - structure[0]
     terms["structure_dissipation"] = step_work(2 * zeta * omega * qd, q)
     terms["modal_load_work"] = step_work(modal_load, q)
-    terms["moving_force_work"] = step_work(on_modes[0], q)
+    terms["moving_force_work"] = step_work(on_modes[:, 0], q)
     has_dof = np.flatnonzero(system.wheel_kind != FORCE)
     n_on = force[:, has_dof]
     terms["contact_work_on_vehicle"] = step_work(n_on, u[:, system.wheel_dof[has_dof]])
-    terms["contact_work_on_structure"] = step_work(on_modes[1], q)
+    terms["contact_work_on_structure"] = step_work(on_modes[:, 1], q)
     contact = np.flatnonzero(system.wheel_kind == CONTACT)
     gap = u[:, system.wheel_dof[contact]] - rail[:, contact]
     terms["contact_work"] = step_work(-force[:, contact], gap)
@@ -237,47 +258,57 @@ def window_terms(system: CoupledSystem, w: EnergyInputs) -> tuple[dict[str, np.n
 
 
 class EnergyAccumulator:
-    """The balance of a run fed sample blocks in time order (:meth:`add`): windows of ``CHUNK``
-    samples, each term continued from the window before; running maxima give the scale and
-    the relative residual. With ``keep``, the terms' histories (and what the recoverable
-    energies need) are kept for :meth:`dataset`; without, the working set does not grow."""
+    """The balance of a run fed sample blocks in time order (:meth:`add`): windows of
+    :func:`window_samples`, each term continued from the window before; running maxima give
+    the scale and the relative residual. With ``keep``, the terms' histories (and what the
+    recoverable energies need) are kept for :meth:`dataset`; without, the working set does
+    not grow."""
 
     def __init__(self, system: CoupledSystem, keep: bool = False) -> None:
         self.system, self.keep = system, keep
+        self.window = window_samples(system)
         self._pending: list[EnergyInputs] = []
+        self._held = 0  # pending samples
         self._last: EnergyInputs | None = None  # the previous window's last sample
         self._carry: dict[str, np.ndarray] = {}
         self._largest: dict[str, float] = dict.fromkeys(STORED + DISSIPATED + INPUTS, 0.0)
         self._residual = 0.0
         self._static = 0.0
-        self._kept: list[tuple[dict[str, np.ndarray], EnergyInputs, np.ndarray]] = []
+        self._kept: list[tuple[dict[str, np.ndarray], np.ndarray, ...]] = []
 
     def add(self, inputs: EnergyInputs) -> None:
         """Book the samples ``inputs`` (the run's next ones)."""
         self._pending.append(inputs)
-        if sum(p.time.size for p in self._pending) >= CHUNK:
-            self._flush(final=False)
+        self._held += inputs.time.size
+        while self._held >= self.window:
+            self._book_next(self.window)
 
-    def _flush(self, final: bool) -> None:
-        if not self._pending:
-            return
-        joined = EnergyInputs._make(np.concatenate(a) for a in zip(*self._pending, strict=True))
-        cut = joined.time.size if final else CHUNK * (joined.time.size // CHUNK)
-        now = EnergyInputs._make(a[:cut] for a in joined)
-        rest = EnergyInputs._make(a[cut:] for a in joined)
-        self._pending = [rest] if rest.time.size else []
-        if now.time.size:
-            self._book(now)
+    def _book_next(self, count: int) -> None:
+        """Book the next ``count`` pending samples as one window, the previous window's last
+        sample first (one copy of the window; the pending blocks are sliced, not copied)."""
+        pieces = [] if self._last is None else [self._last]
+        skip, taken = len(pieces), 0
+        while taken < count:
+            piece = self._pending[0]
+            take = min(count - taken, piece.time.size)
+            pieces.append(EnergyInputs._make(a[:take] for a in piece))
+            if take == piece.time.size:
+                self._pending.pop(0)
+            else:
+                self._pending[0] = EnergyInputs._make(a[take:] for a in piece)
+            taken += take
+        self._held -= count
+        window = EnergyInputs._make(np.concatenate(a) for a in zip(*pieces, strict=True))
+        self._book(window, skip)
 
-    def _book(self, now: EnergyInputs) -> None:
-        first = self._last is None
-        window = now if first else EnergyInputs._make(
-            np.concatenate(a) for a in zip(self._last, now, strict=True))  # fmt: skip
+    def _book(self, window: EnergyInputs, skip: int) -> None:
+        """Book the samples of ``window`` after its first ``skip`` (the sample booked last)."""
+        first = not skip
+        now = EnergyInputs._make(a[skip:] for a in window)
         terms, gap = window_terms(self.system, window)
-        skip = 0 if first else 1
         values = {name: v[skip:] + self._carry.get(name, 0.0) for name, v in terms.items()}
         self._carry = {name: v[-1] for name, v in values.items()}
-        self._last = EnergyInputs._make(a[-1:] for a in now)
+        self._last = EnergyInputs._make(a[-1:].copy() for a in now)
         if first:
             u0, system = now.u[:1], self.system
             stiffness = 0.5 * (system.vehicle_stiffness + system.vehicle_stiffness.T)
@@ -289,11 +320,13 @@ class EnergyAccumulator:
         residual = (sum(values[n] for n in STORED + DISSIPATED) - sum(values[n] for n in INPUTS))
         self._residual = max(self._residual, float(np.abs(residual).max()))
         if self.keep:
-            self._kept.append((values, now, gap[skip:]))
+            self._kept.append((values, now.time, now.element_force, now.element_deflection,
+                               gap[skip:]))  # fmt: skip
 
     def finish(self) -> EnergyAccumulator:
         """Book what is pending (call once, after the last :meth:`add`)."""
-        self._flush(final=True)
+        if self._held:
+            self._book_next(self._held)
         return self
 
     @property
@@ -311,10 +344,9 @@ class EnergyAccumulator:
         from ..assembly.system import CONTACT
 
         system = self.system
-        parts, inputs, gaps = zip(*self._kept, strict=True)
+        parts, *kept = zip(*self._kept, strict=True)
         values = {name: np.concatenate([p[name] for p in parts]) for name in parts[0]}
-        run = EnergyInputs._make(np.concatenate(a) for a in zip(*inputs, strict=True))
-        gap, time = np.concatenate(gaps), run.time
+        time, force, deflection, gap = (np.concatenate(a) for a in kept)
         each = values.pop("element_work_each")
         data = {name: ("time", v, {"units": "J"}) for name, v in values.items()}
         contact = np.flatnonzero(system.wheel_kind == CONTACT)
@@ -323,8 +355,8 @@ class EnergyAccumulator:
              for i, w in enumerate(contact)), np.zeros(time.size)), {"units": "J"})  # fmt: skip
         coords = {"time": time}
         if system.element_names:
-            recoverable = np.stack([element_recoverable(system, e, run.element_force[:, e],
-                                                        run.element_deflection[:, e])
+            recoverable = np.stack([element_recoverable(system, e, force[:, e],
+                                                        deflection[:, e])
                                     for e in range(each.shape[1])], axis=1)  # fmt: skip
             data["element_work_each"] = (("time", "element"), each, {"units": "J"})
             data["element_recoverable"] = (("time", "element"), recoverable, {"units": "J"})
@@ -340,7 +372,7 @@ def energy_balance(ds: xr.Dataset, system: CoupledSystem) -> xr.Dataset:
     """The terms of the module docstring over ``time`` for a run ``ds`` of ``system`` (one
     :func:`railvib.record` Dataset with every step and the channels :func:`needed_channels`),
     with ``residual`` and the attrs ``energy_scale`` (J) and ``residual_relative``
-    (max |R| / scale). Read ``CHUNK`` samples at a time (a Dataset opened from a file stays on
+    (max |R| / scale). Read a window of samples at a time (a Dataset opened from a file stays on
     disk but for the terms)."""
     missing = [name for name in needed_channels(system) if name not in ds]
     problems = []
@@ -353,6 +385,6 @@ def energy_balance(ds: xr.Dataset, system: CoupledSystem) -> xr.Dataset:
     if problems:
         raise ModelError(problems, title="energy balance not available")
     balance = EnergyAccumulator(system, keep=True)
-    for start in range(0, ds.sizes["time"], CHUNK):
-        balance.add(EnergyInputs.of_dataset(ds, system, slice(start, start + CHUNK)))
+    for start in range(0, ds.sizes["time"], balance.window):
+        balance.add(EnergyInputs.of_dataset(ds, system, slice(start, start + balance.window)))
     return balance.finish().dataset()

@@ -445,18 +445,19 @@ def record(stream: StateStream, channels: list[str] | None = None, decimate: int
             data, laws = block_channels(system, fields, station_shapes, static)
             _check_finite(data, block.time, steps, system, skip=laws)
             rows = np.flatnonzero(steps % decimate == 0)  # of the whole block's channels: the
-            if not rows.size:  # same arithmetic as an undecimated run, so the same samples
-                continue
-            if rows.size < steps.size:
+            if rows.size < steps.size:  # same arithmetic as an undecimated run, same samples
                 data = {k: (v[0], v[1][rows], *v[2:]) if v[0][:1] == ("time",) else v
                         for k, v in data.items()}  # fmt: skip
-            if sink is None:
+            if sink is None and rows.size:
                 layout = _layout(system, data, channels)
                 sink = (MemorySink(*layout, times) if path is None
                         else FileSink(path, *layout, times))  # fmt: skip
-            timed = [name for name in sink.timed if name != "time"]
-            sink.write(written, {"time": block.time[rows]} | {k: data[k][1] for k in timed})
-            written += rows.size
+            if rows.size:
+                timed = [name for name in sink.timed if name != "time"]
+                sink.write(written, {"time": block.time[rows]} | {k: data[k][1] for k in timed})
+                written += rows.size
+            del block, fields, data, on_modes, static, height  # not held while the next
+            # block is stepped
         warn_longitudinal_drift(system, drift[None])
         energy.finish()
         attrs = provenance(stream) | {

@@ -51,7 +51,7 @@ from .tables import CurveTables, RailTables
 FORCE, RIGID, CONTACT = 0, 1, 2
 """Wheel kinds: a moving force (no DOF), a rigid constraint, a contact force law."""
 
-SHAPE_BYTES = 64 * 2**20
+SHAPE_BYTES = 16 * 2**20
 """Bytes of mode values at the wheels evaluated at once outside the step loop (bounds the
 working set of :meth:`CoupledSystem.wheel_contractions`)."""
 
@@ -382,11 +382,11 @@ class CoupledSystem:
             part = slice(start, start + rows)
             phi = self.shapes_at_wheels(x[part], derivatives=False)  # (K, W, n)
             if height is not None:
-                height[part] = np.matmul(phi, q[part][:, :, None])[:, :, 0]
+                np.matmul(phi, q[part][:, :, None], out=height[part][:, :, None])
             if weighted is not None:
-                weighted[part] = np.matmul(weights[part], phi)
+                np.matmul(weights[part], phi, out=weighted[part])
             if loaded is not None:
-                loaded[part] = np.matmul(loads, phi)
+                np.matmul(loads, phi, out=loaded[part])
         return height, weighted, loaded
 
     # -- physics ------------------------------------------------------------------------

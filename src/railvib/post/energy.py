@@ -277,11 +277,14 @@ class EnergyAccumulator:
         self._kept: list[tuple[dict[str, np.ndarray], np.ndarray, ...]] = []
 
     def add(self, inputs: EnergyInputs) -> None:
-        """Book the samples ``inputs`` (the run's next ones)."""
+        """Book the samples ``inputs`` (the run's next ones): the whole windows now, the rest
+        copied (the caller's arrays are not held)."""
         self._pending.append(inputs)
         self._held += inputs.time.size
         while self._held >= self.window:
             self._book_next(self.window)
+        if self._pending:  # the last piece is what is left of ``inputs``
+            self._pending[-1] = EnergyInputs._make(np.array(a) for a in self._pending[-1])
 
     def _book_next(self, count: int) -> None:
         """Book the next ``count`` pending samples as one window, the previous window's last

@@ -6,6 +6,12 @@ sine closed form of ``SineModes`` and the Hermite interpolation of ``TrackStruct
 and ``ContinuousBeam``'s nodal modes (with its torsion line weighted by y). Both evaluate the
 same formulas in another order of summation, so the tolerance is 1e-12 of the largest shape
 value. The instants include wheels before, on and past a deck (zero rows off ``extent``).
+
+The recorder's contractions of the mode values at the wheels (``CoupledSystem.
+wheel_contractions``: φᵀq per wheel, Σ_w c_w φ_w for per-sample and fixed wheel weights, the
+energy balance's rail height and modal contact loads and the static response) equal the same
+sums over the (time, wheel, mode) tables of ``wheel_points_block`` that they replace (the former
+formulas, ``numpy.einsum``), to 1e-12 of the largest sum, evaluated in several parts.
 """
 
 from __future__ import annotations
@@ -64,6 +70,38 @@ def test_kernel_shapes_equal_the_decks_shape_functions(name, kind, scenario):
         assert (reference.phi == 0).all(axis=-1).any()
 
 
+EVRIPOS = Path(__file__).parents[2] / "examples" / "evripos.yaml"
+
+
+def contraction_cases():
+    yield from scenarios()
+    yield "tabulated plate", TABULATED, load_scenario(EVRIPOS)
+
+
+@pytest.mark.parametrize(("name", "kind", "scenario"), list(contraction_cases()),
+                         ids=[s[0] for s in contraction_cases()])  # fmt: skip
+def test_wheel_contractions_equal_the_sums_over_the_shape_tables(name, kind, scenario,
+                                                                 monkeypatch):  # fmt: skip
+    system = rv.assemble(scenario)
+    assert system.wheel_shapes.kind == kind
+    times = np.linspace(system.start_time, system.end_time, 37)
+    wheels, n = len(system.wheel_names), system.n_modes
+    monkeypatch.setattr("railvib.assembly.system.SHAPE_BYTES", 8 * 5 * wheels * n)  # 8 parts
+    rng = np.random.default_rng(7)
+    q, weights = rng.normal(size=(times.size, n)), rng.normal(size=(times.size, 3, wheels))
+    loads = rng.normal(size=wheels)
+    phi = system.wheel_points_block(times).phi
+    expected = (np.einsum("twj,tj->tw", phi, q), np.einsum("tcw,twj->tcj", weights, phi),
+                np.einsum("twj,w->tj", phi, loads))  # fmt: skip
+    x = system.speed * times[:, None] - system.wheel_distance[None, :]
+    got = system.wheel_contractions(x, q=q, weights=weights, loads=loads)
+    for what, a, b in zip(("φᵀq", "Σ c φ", "Σ N φ"), got, expected, strict=True):
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-12 * np.abs(b).max(),
+                                   err_msg=f"{name}: {what}")  # fmt: skip
+    assert np.abs(expected[0]).max() > 0
+    assert system.wheel_contractions(x, loads=loads)[:2] == (None, None)
+
+
 def test_decks_with_only_shape_callables_stay_tabulated():
-    plate = load_scenario(Path(__file__).parents[2] / "examples" / "evripos.yaml")
+    plate = load_scenario(EVRIPOS)
     assert rv.assemble(plate).wheel_shapes.kind == TABULATED  # a cable-stayed deck, no track

@@ -143,6 +143,32 @@ def test_channels_and_coordinates(ground):
     assert set(out) == {"rail_displacement"}
 
 
+def test_channels_equal_each_maps_own_product(ground):
+    """The channels come from one product of q and one of q̇ with the stacked station maps;
+    each equals its own map applied alone (the former formulas: rail shapes at the stations,
+    S_k q + S_c q̇ of the nearest seat per rail, the sleeper row), to 1e-12 of its largest
+    value, with leading (speed, time) axes."""
+    rng = np.random.default_rng(2)
+    q, qd = rng.normal(size=(2, 4, 5, ground.n_modes))
+    stations = np.array([-1.0, 0.1, 2.5])
+    out = ground.channels(q, qd, [], stations, lead=("speed", "time"))
+    s_k, s_c = ground.pad_force_shapes
+    seats = [ground.nearest_seats(stations, line) for line in (0, 1)]
+    rails = [q @ ground.rail_station_shapes(stations, r).T for r in ("left", "right")]
+    pads = [q @ s_k[s].T + qd @ s_c[s].T for s in seats]
+    sleepers = [q @ ground.sleeper_shapes[s].T for s in seats]
+    expected = {"rail_displacement": q @ ground.rail_station_shapes(stations).T,
+                "pad_force": pads[0] + pads[1],
+                "sleeper_displacement": (sleepers[0] + sleepers[1]) / 2,
+                "rail_displacement_per_rail": np.stack(rails, axis=-2),
+                "pad_force_per_rail": np.stack(pads, axis=-2),
+                "sleeper_displacement_per_rail": np.stack(sleepers, axis=-2)}  # fmt: skip
+    assert set(out) == set(expected)
+    for name, values in expected.items():
+        np.testing.assert_allclose(out[name][1], values, rtol=0,
+                                   atol=1e-12 * np.abs(values).max(), err_msg=name)  # fmt: skip
+
+
 def test_invalid_inputs_are_refused():
     deck = SimplySupportedBeam(span=6.0, bending_stiffness=1e9, mass_per_length=3000.0, modes=3)
     with pytest.raises(ModelError, match="cover the deck"):

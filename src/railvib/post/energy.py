@@ -149,7 +149,10 @@ def needed_channels(system: CoupledSystem) -> list[str]:
 
 def step_work(force: np.ndarray, displacement: np.ndarray) -> np.ndarray:
     """Σ F̄ Δs cumulated from the first sample (axis 0; sums over any further axes of equal
-    shape), the trapezoidal rule in the displacement."""
+    shape), the trapezoidal rule in the displacement; zero without a force (the samples are
+    finite: the integrator checks them)."""
+    if not force.any():
+        return np.zeros(force.shape[0])
     mean = 0.5 * (force[1:] + force[:-1])
     increments = (mean * np.diff(displacement, axis=0)).reshape(mean.shape[0], -1).sum(axis=1)
     return np.concatenate([[0.0], np.cumsum(increments)])

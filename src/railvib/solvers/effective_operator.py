@@ -21,6 +21,8 @@ exact operator of linear models and the modified-Newton operator of nonlinear on
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 
 from .._kernels import compiled_solve, effective_solve
@@ -89,9 +91,10 @@ class EffectiveOperator:
         self.s_ff_inv_p = self.s_ff_inv @ p
         self.z = q - h @ self.s_ff_inv_p
 
-    @property
+    @cached_property
     def constants(self) -> SolveConstants:
-        """The kernels' :class:`~railvib.contracts.SolveConstants` (built here only)."""
+        """The kernels' :class:`~railvib.contracts.SolveConstants` (built here only, once: the
+        operator does not change after it is made)."""
         system = self.system
         r = self.coupled.size
         inverse = sparse_rows(self.s_ff_inv)

@@ -87,7 +87,7 @@ def static_state(system: CoupledSystem, time: float, *, compiled: bool = True) -
     points = system.wheel_points(time)
     zero = np.zeros(len(system.dof_names))
     return _equilibrium(system, time, points, zero, zero, _on_the_rail(system, points),
-                        compiled=compiled)  # fmt: skip
+                        compiled=compiled)[0]  # fmt: skip
 
 
 def initial_state(
@@ -100,11 +100,18 @@ def initial_state(
     z̈_w = v²φ''ᵀq + v² r'' (q̇ = q̈ = 0), and y solves R(y, ẏ, ÿ, t) = 0. On a smooth rail off
     the deck this is the state at rest; on a rough rail a wheel at rest would hit the rail
     rising at v r' (an impact whose force grows as √k with the contact stiffness)."""
-    points = system.wheel_points(time)
+    return _initial_state(system, time, system.wheel_points(time), compiled=compiled)[:3]
+
+
+def _initial_state(
+    system: CoupledSystem, time: float, points: WheelPoints, *, compiled: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, Kinematics]:
+    """(y, ẏ, ÿ, kinematics of R(y, ẏ, ÿ, t)) of :func:`initial_state`, the wheels at
+    ``points`` (``system.wheel_points(time)``)."""
     n_y, n = len(system.dof_names), system.n_modes
     yd, ydd = np.zeros(n_y), np.zeros(n_y)
-    y = _equilibrium(system, time, points, yd, ydd, _on_the_rail(system, points),
-                     compiled=compiled)  # fmt: skip
+    y, kin = _equilibrium(system, time, points, yd, ydd, _on_the_rail(system, points),
+                          compiled=compiled)  # fmt: skip
     contacts = system.contact_wheels
     rows = n + np.searchsorted(system.free_dofs, system.wheel_dof[contacts])
     v = system.speed
@@ -115,8 +122,8 @@ def initial_state(
         if np.array_equal(velocity, yd[rows]) and np.array_equal(acceleration, ydd[rows]):
             break
         yd[rows], ydd[rows] = velocity, acceleration
-        y = _equilibrium(system, time, points, yd, ydd, y, compiled=compiled)
-    return y, yd, ydd
+        y, kin = _equilibrium(system, time, points, yd, ydd, y, compiled=compiled)
+    return y, yd, ydd, kin
 
 
 def _on_the_rail(system: CoupledSystem, points: WheelPoints) -> np.ndarray:
@@ -158,8 +165,10 @@ def _wheelset_lateral_dofs(system: CoupledSystem) -> dict[int, int]:
 
 
 def _equilibrium(system: CoupledSystem, time: float, points: WheelPoints, yd: np.ndarray,
-                 ydd: np.ndarray, y: np.ndarray, *, compiled: bool) -> np.ndarray:  # fmt: skip
-    """y solving R(y, ẏ, ÿ, t) = 0 at fixed ẏ, ÿ from the guess ``y``, to
+                 ydd: np.ndarray, y: np.ndarray, *,
+                 compiled: bool) -> tuple[np.ndarray, Kinematics]:  # fmt: skip
+    """(y, kinematics of R(y, ẏ, ÿ, t) there): y solving R(y, ẏ, ÿ, t) = 0 at fixed ẏ, ÿ
+    from the guess ``y``, to
     |R| ≤ 1e-9 (1 + largest static wheel load): one solve for linear laws, Newton iterations
     with the laws' tangents at the current state for nonlinear ones (a contact that does not
     press keeps its static tangent, so a lifted wheel is still held). Piecewise-linear laws
@@ -176,7 +185,7 @@ def _equilibrium(system: CoupledSystem, time: float, points: WheelPoints, yd: np
     for _ in range(MAX_CONTACT_ITERATIONS):
         size = np.max(np.abs(residual), initial=0.0)
         if size <= 1e-9 * scale or not np.all(np.isfinite(y)):
-            return y  # a non-finite state is reported by the caller with its DOF
+            return y, kin  # a non-finite state is reported by the caller with its DOF
         if system.nonlinear:
             contact, element, flange = system.law_tangents(kin)
             contact = np.where(contact == 0.0, system.contact_tangent, contact)
@@ -283,12 +292,11 @@ class StateStream:
     def _start(self):
         """(y, ẏ, ÿ, R_int, wheel points, kinematics) at the first instant."""
         system, t0 = self.system, self.times[0]
-        y, yd, ydd = initial_state(system, t0, compiled=self.compiled)
+        start = system.wheel_points(t0)
+        y, yd, ydd, kin = _initial_state(system, t0, start, compiled=self.compiled)
         if not np.all(np.isfinite(y)):
             self._fail(0, y, "non-finite static equilibrium")
-        start = system.wheel_points(t0)
         r_int, _ = system.residual(start, y, yd, np.zeros_like(y), compiled=self.compiled)
-        _, kin = system.residual(start, y, yd, ydd, compiled=self.compiled)
         return y, yd, ydd, r_int, start, kin
 
     def _steps(self, state: StepState, start: Kinematics, maxima: RunMaxima, *, record: bool):

@@ -127,6 +127,17 @@ def _line_weights(layout: TrackLayout, y, n_points: int) -> np.ndarray:
     return np.column_stack([left, 1.0 - left])
 
 
+def _split(values: np.ndarray, maps: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """``{name: values @ shapes.T}`` of ``maps`` (each (stations, modes)) from one product of
+    ``values`` (last axis: mode) with their stacked rows."""
+    if not maps:
+        return {}
+    product = values @ np.concatenate(list(maps.values())).T
+    edges = np.cumsum([0] + [m.shape[0] for m in maps.values()])
+    return {name: product[..., a:b] for name, a, b in zip(maps, edges[:-1], edges[1:],
+                                                          strict=True)}  # fmt: skip
+
+
 def _axis_or_rail(rail: str) -> float | None:
     """The lateral position selecting ``rail`` ('axis', 'left', 'right')."""
     where = {"axis": None, "left": 1.0, "right": -1.0}
@@ -288,30 +299,33 @@ class TrackStructure:
         dims, per_rail = (*lead, "rail_station"), (*lead, "rail", "rail_station")
         lines = self.layout.lines
         s_k, s_c = self.pad_force_shapes
-
-        def at(shapes: np.ndarray, values: np.ndarray) -> np.ndarray:
-            return values @ shapes.T
-
-        rails = [self.rail_station_shapes(stations, r) for r in RAIL_NAMES[:lines]]
         seats = [self.nearest_seats(stations, line) for line in range(lines)] if s_k.size else []
-        out = {"rail_displacement": (dims, at(self.rail_station_shapes(stations), q),
-                                     {"units": "m"})}  # fmt: skip
+        has_sleepers = bool(seats) and bool(np.any(self.physical.sleeper_dof >= 0))
+        rails = [self.rail_station_shapes(stations, r) for r in RAIL_NAMES] if lines == 2 else []
+        # every map of q in one product and every map of q̇ in another: q is read once
+        of_q = {"axis": self.rail_station_shapes(stations)}
+        of_q |= {f"rail {i}": r for i, r in enumerate(rails)}
+        of_q |= {f"pad {i}": s_k[s] for i, s in enumerate(seats)}
+        of_q |= {f"sleeper {i}": self.sleeper_shapes[s] for i, s in enumerate(seats)
+                 if has_sleepers}  # fmt: skip
+        values = _split(q, of_q) | _split(qd, {f"pad rate {i}": s_c[s]
+                                               for i, s in enumerate(seats)})  # fmt: skip
+        out = {"rail_displacement": (dims, values["axis"], {"units": "m"})}
+        pads = [values[f"pad {i}"] + values[f"pad rate {i}"] for i in range(len(seats))]
+        sleepers = [values[f"sleeper {i}"] for i in range(len(seats)) if has_sleepers]
         if seats:
-            pads = [at(s_k[s], q) + at(s_c[s], qd) for s in seats]
             out["pad_force"] = (dims, sum(pads), {"units": "N"})
-            has_sleepers = bool(np.any(self.physical.sleeper_dof >= 0))
-            sleepers = [at(self.sleeper_shapes[s], q) for s in seats] if has_sleepers else []
             if sleepers:
                 out["sleeper_displacement"] = (dims, sum(sleepers) / lines, {"units": "m"})
         if lines == 2:
-            stack = {"rail_displacement": [at(r, q) for r in rails]}
+            stack = {"rail_displacement": [values["rail 0"], values["rail 1"]]}
             if seats:
                 stack["pad_force"] = pads
                 if sleepers:
                     stack["sleeper_displacement"] = sleepers
-            for name, values in stack.items():
+            for name, parts in stack.items():
                 units = out[name][2]
-                out[f"{name}_per_rail"] = (per_rail, np.stack(values, axis=-2), units)
+                out[f"{name}_per_rail"] = (per_rail, np.stack(parts, axis=-2), units)
         return out
 
     def coords(self, stations) -> dict[str, tuple]:

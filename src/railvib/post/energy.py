@@ -153,8 +153,10 @@ def step_work(force: np.ndarray, displacement: np.ndarray) -> np.ndarray:
     finite: the integrator checks them)."""
     if not force.any():
         return np.zeros(force.shape[0])
-    mean = 0.5 * (force[1:] + force[:-1])
-    increments = (mean * np.diff(displacement, axis=0)).reshape(mean.shape[0], -1).sum(axis=1)
+    steps = force.shape[0] - 1
+    total = (force[1:] + force[:-1]).reshape(steps, -1)
+    change = np.diff(displacement, axis=0).reshape(steps, -1)
+    increments = 0.5 * np.einsum("ti,ti->t", total, change)
     return np.concatenate([[0.0], np.cumsum(increments)])
 
 
@@ -220,8 +222,8 @@ def window_terms(system: CoupledSystem, w: EnergyInputs) -> tuple[dict[str, np.n
     mass, damping = system.vehicle_mass, system.vehicle_damping
     stiffness = 0.5 * (system.vehicle_stiffness + system.vehicle_stiffness.T)
     skew = system.vehicle_stiffness - stiffness
-    kinetic = 0.5 * ((ud @ mass) * ud).sum(axis=1)
-    elastic = 0.5 * ((u @ stiffness) * u).sum(axis=1)
+    kinetic = 0.5 * np.einsum("ti,ti->t", ud @ mass, ud)
+    elastic = 0.5 * np.einsum("ti,ti->t", u @ stiffness, u)
     terms = {
         "vehicle_kinetic": kinetic - kinetic[0],
         "suspension_elastic": elastic - elastic[0],
@@ -234,7 +236,7 @@ def window_terms(system: CoupledSystem, w: EnergyInputs) -> tuple[dict[str, np.n
     rail, on_modes = w.height + profile, w.on_modes
     terms["vehicle_load_work"] = step_work(vehicle_load, u)
     omega, zeta = system.bridge.circular_frequencies, system.bridge.damping_ratios
-    structure = 0.5 * (qd**2 + omega**2 * q**2).sum(axis=1)
+    structure = 0.5 * (np.einsum("tj,tj->t", qd, qd) + np.einsum("tj,j,tj->t", q, omega**2, q))
     terms["structure_energy"] = structure - structure[0]
     terms["structure_dissipation"] = step_work(2 * zeta * omega * qd, q)
     terms["modal_load_work"] = step_work(modal_load, q)

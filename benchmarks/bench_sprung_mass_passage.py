@@ -7,11 +7,21 @@ deflection and peak body acceleration, and the largest history error divided by 
 "Equal accuracy" = the cheapest competitor setting whose history errors are no larger than
 railvib's at 2000 steps. Run: ``python benchmarks/bench_sprung_mass_passage.py``
 (needs ``pip install openseespy`` and Debian's libblas3, liblapack3).
+
+``--baseline PATH`` instead times ``simulate`` and the time stepping alone (the stream's
+blocks) in this tree and in the tree at PATH, each in fresh processes (``PYTHONPATH``), in
+alternating rounds, and prints the best of each with the ratios.
 """
 
 from __future__ import annotations
 
+import argparse
+import json
+import os
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -197,5 +207,43 @@ def main():
                   f"its cheapest run / railvib = {s / ours_s:.1f}x (a lower bound)")  # fmt: skip
 
 
+def worker():
+    """Best-of-20 ``simulate`` and stepping times of this process's railvib, as JSON."""
+    railvib_run()
+    system = rv.assemble(railvib_scenario())
+    simulate_s = best_of(lambda: rv.simulate(railvib_scenario()), repeats=20)[0]
+    stepping_s = best_of(lambda: list(rv.integrate(system).blocks()), repeats=20)[0]
+    print(json.dumps({"simulate": simulate_s, "stepping": stepping_s}))
+
+
+def against_baseline(baseline: Path, rounds: int = 3):
+    """This tree against ``baseline``: fresh processes, alternating, best of all rounds."""
+    trees = {"this tree": Path(__file__).resolve().parents[1], "baseline": baseline}
+    best = {label: {"simulate": [], "stepping": []} for label in trees}
+    for _ in range(rounds):
+        for label, tree in trees.items():
+            env = dict(os.environ, PYTHONPATH=str(tree / "src"))
+            done = subprocess.run([sys.executable, __file__, "--worker"], env=env, check=True,
+                                  capture_output=True, text=True)  # fmt: skip
+            for key, value in json.loads(done.stdout.splitlines()[-1]).items():
+                best[label][key].append(value)
+    for label, times in best.items():
+        print(f"{label:10s} simulate {min(times['simulate']) * 1e3:7.2f} ms "
+              f"(rounds {', '.join(f'{t * 1e3:.2f}' for t in times['simulate'])}), "
+              f"time stepping {min(times['stepping']) * 1e3:7.2f} ms")  # fmt: skip
+    for key in ("simulate", "stepping"):
+        ratio = min(best["baseline"][key]) / min(best["this tree"][key])
+        print(f"{key}: this tree {ratio:.2f}x faster than the baseline")
+
+
 if __name__ == "__main__":
-    main()
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", type=Path, help="a baseline tree (a git worktree)")
+    parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.worker:
+        worker()
+    elif args.baseline:
+        against_baseline(args.baseline)
+    else:
+        main()

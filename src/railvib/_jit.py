@@ -29,6 +29,9 @@ def register() -> None:
     """Register every recorded function with ``numba.extending.register_jitable`` (once each)."""
     from numba.extending import register_jitable
 
+    from . import _unmanaged
+
+    _unmanaged.register()
     for function, options in list(_RECORDED):
         if id(function) in _REGISTERED:
             continue

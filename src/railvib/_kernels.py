@@ -23,6 +23,7 @@ from functools import cache
 import numpy as np
 
 from ._jit import jitable
+from ._unmanaged import unmanaged
 from ._wheel_shapes import shape_table, wheel_shapes
 from .contracts import TABULATED, step_scratch
 from .laws.dispatch import law_force, law_update, tangential_force
@@ -371,6 +372,10 @@ def advance_block(state, inputs, h, alpha, rc, sc, ws, work, outputs, maxima):
     the first step with a non-finite acceleration (left in ``work.udd`` and, when recording,
     ``outputs.acceleration[k]``), or −2 − k when the law iterations of step k did not converge.
     """
+    # the arguments' arrays, not reference-counted in the calls below (they live in the
+    # caller's tuples for the whole call; see railvib._unmanaged)
+    state, inputs, work = unmanaged(state), unmanaged(inputs), unmanaged(work)
+    rc, sc, ws = unmanaged(rc), unmanaged(sc), unmanaged(ws)
     beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
     tolerance = 1e-9
     for value in rc.gravity:
@@ -437,7 +442,7 @@ def _kernel_sources_digest() -> str:
 
     here = Path(__file__).parent
     files = [Path(__file__), here / "_wheel_shapes.py", here / "contracts.py",
-             *sorted((here / "laws").glob("*.py"))]
+             here / "_jit.py", here / "_unmanaged.py", *sorted((here / "laws").glob("*.py"))]
     digest = hashlib.sha256()
     for path in files:
         digest.update(path.read_bytes())

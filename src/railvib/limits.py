@@ -56,22 +56,33 @@ def _gb(value: float) -> str:
     return f"{value / 1e9:.3g} GB"
 
 
-def _duration_text(solver, speed: float, span: float, train_length: float) -> tuple[float, str]:
-    """(run time in s, the fields that set it with their values)."""
+def _passage(solver, speed: float, span: float, train_length: float) -> float:
+    """Time (s) from the start of the run to the last wheel's exit."""
+    return (solver.approach + span + train_length) / speed
+
+
+def _duration(solver, speed: float, span: float, train_length: float) -> float:
+    """Run time (s): ``solver.duration``, or the passage plus ``solver.after_exit``."""
     if solver.duration is not None:
-        return solver.duration, f"solver.duration = {format_value(solver.duration, 's')}"
-    passage = (solver.approach + span + train_length) / speed
+        return solver.duration
+    return _passage(solver, speed, span, train_length) + solver.after_exit
+
+
+def _duration_text(solver, speed: float, span: float, train_length: float) -> str:
+    """The fields that set :func:`_duration`, with their values (for messages only)."""
+    if solver.duration is not None:
+        return f"solver.duration = {format_value(solver.duration, 's')}"
+    passage = _passage(solver, speed, span, train_length)
     parts = [f"bridge.span {format_value(span, 'm')}"]
     if train_length:
         parts.append(f"train length {format_value(train_length, 'm')}")
     if solver.approach:
         parts.insert(0, f"solver.approach {format_value(solver.approach, 'm')}")
-    text = (
+    return (
         f"the passage of {' + '.join(parts)} at speed = {format_value(speed, 'm/s')} "
         f"({format_value(passage, 's')}) + solver.after_exit = "
         f"{format_value(solver.after_exit, 's')}"
     )
-    return passage + solver.after_exit, text
 
 
 def check_steps(solver, *, speed: float, span: float, train_length: float, time_step: float,
@@ -80,7 +91,7 @@ def check_steps(solver, *, speed: float, span: float, train_length: float, time_
     recorded values ``solver.max_memory`` (module docstring). ``step_source`` says what set
     ``time_step`` (``"solver.time_step = 0.2 ms"``), or is a function returning that (called
     only for the message)."""
-    duration, why = _duration_text(solver, speed, span, train_length)
+    duration = _duration(solver, speed, span, train_length)
     steps = duration / time_step if time_step > 0 else math.inf
     max_steps = int(getattr(solver, "max_steps", DEFAULT_MAX_STEPS))
     max_memory = float(getattr(solver, "max_memory", DEFAULT_MAX_MEMORY))
@@ -100,6 +111,7 @@ def check_steps(solver, *, speed: float, span: float, train_length: float, time_
                 f"more than solver.max_memory = {_gb(max_memory)}"
             )
         source = step_source() if callable(step_source) else step_source
+        why = _duration_text(solver, speed, span, train_length)
         raise ModelError(
             f"the run is too large: {steps:.4g} steps of {source} over "
             f"{format_value(duration, 's')} ({why}); that is {' and '.join(over)}. Use a "
@@ -124,7 +136,6 @@ def check_extent(scenario, interval: tuple[float, float], last_wheel: float) -> 
                     time_step=solver.time_step,
                     step_source=f"solver.time_step = {format_value(solver.time_step, 's')}",
                     values_per_step=4 * stations + 3 * len(scenario.train))  # fmt: skip
-    _, why = _duration_text(solver, speed, span, last_wheel)
     spec = scenario.irregularity
     if spec is not None and spec.psd is not None:
         spacing = spec.sample_spacing or spec.wavelength_min / 20
@@ -133,6 +144,7 @@ def check_extent(scenario, interval: tuple[float, float], last_wheel: float) -> 
         max_memory = float(solver.max_memory)
         if not math.isfinite(size) or size > max_memory:
             field = "sample_spacing" if spec.sample_spacing else "wavelength_min"
+            why = _duration_text(solver, speed, span, last_wheel)
             raise ModelError(
                 f"irregularity.{field}: the random profile would be sampled at {samples:.4g} "
                 f"points (every {format_value(spacing, 'm')} over {format_value(length, 'm')} "
@@ -142,6 +154,7 @@ def check_extent(scenario, interval: tuple[float, float], last_wheel: float) -> 
                 title="run too large",
             )
     if scenario.track is not None and length > MAX_TRACK_LENGTH:
+        why = _duration_text(solver, speed, span, last_wheel)
         raise ModelError(
             f"track: the track model would cover {format_value(length, 'm')} ({why}); at most "
             f"{format_value(MAX_TRACK_LENGTH, 'm')} is supported. Shorten solver.after_exit, "

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -237,9 +238,15 @@ class StateStream:
             time_step=self.time_step, values_per_step=values_per_step(system),
             step_source=lambda: _step_source(system, given, self.time_step),
         )  # fmt: skip
-        span = system.end_time - system.start_time
+        self.start_time = system.start_time
+        span = system.end_time - self.start_time
         self.n_steps = int(np.ceil(span / self.time_step - 1e-9))
-        self.times = system.start_time + self.time_step * np.arange(self.n_steps + 1)
+
+    @cached_property
+    def times(self) -> np.ndarray:
+        """The time grid t_k = start_time + k h, k = 0 … n_steps (built when first read: a
+        batched sweep reads only its start, step and length)."""
+        return self.start_time + self.time_step * np.arange(self.n_steps + 1)
 
     def __len__(self) -> int:
         return self.n_steps + 1

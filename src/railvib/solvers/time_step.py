@@ -56,6 +56,7 @@ they are stable, only less accurate than the target.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -94,7 +95,7 @@ class StepLimit:
     @property
     def time_step(self) -> float:
         """Largest step meeting the target: (ωh)²/12 = δ."""
-        return float(np.sqrt(12.0 * self.period_error) / (2.0 * np.pi * self.frequency))
+        return math.sqrt(12.0 * self.period_error) / (2.0 * math.pi * self.frequency)
 
     @property
     def steps_per_period(self) -> float:
@@ -135,6 +136,8 @@ def _finite_frequencies(stiffness: np.ndarray, damping: np.ndarray,
 def vehicle_frequencies(system: CoupledSystem) -> tuple[np.ndarray, np.ndarray]:
     """(frequencies, decay rates) in Hz (:func:`_finite_frequencies`) of the vehicles standing
     on rigid track, contact laws at their static tangents."""
+    if not len(system.vehicle_dofs):  # moving forces only (no free DOFs to look up)
+        return np.zeros(0), np.zeros(0)
     free = system.free_dofs
     if free.size == 0:
         return np.zeros(0), np.zeros(0)

@@ -195,10 +195,11 @@ def _crossed(t: float, v: float, d: float, extent, entry: bool) -> bool:
 
 @cache
 def compiled_modal_batch_maxima():
-    """``modal_batch_maxima`` compiled by numba (on first use; cached on disk)."""
+    """``modal_batch_maxima`` compiled by numba (on first use; cached on disk), releasing the
+    GIL while it runs (``nogil``: chunks of speeds on threads run side by side)."""
     import numba
 
     from .._jit import register
 
     register()
-    return numba.njit(cache=True, error_model="numpy")(modal_batch_maxima)
+    return numba.njit(cache=True, error_model="numpy", nogil=True)(modal_batch_maxima)

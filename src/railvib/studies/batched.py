@@ -17,6 +17,8 @@ and the sweep then runs one speed at a time (and says so).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 import xarray as xr
 
@@ -30,6 +32,7 @@ from ._batch_kernel import compiled_modal_batch_maxima, modal_batch_maxima
 from .fields import speeds_in_si
 
 BATCH_SIZE = 32  # speeds advanced together with the numpy forcing
+CHUNKS_PER_THREAD = 4  # chunks of speeds per thread
 
 
 def batch_obstacle(scenario: Scenario) -> str | None:
@@ -82,7 +85,7 @@ def sine_forcing_applies(system) -> bool:
 
 def batched_speed_summary(
     scenario: Scenario, speeds, cutoff_frequency: float | None = None,
-    *, compiled: bool = True, closed_form: bool = True,
+    *, compiled: bool = True, closed_form: bool = True, threads: int = 1,
 ) -> xr.Dataset:  # fmt: skip
     """The sweep summary (``max_deflection``, ``dynamic_amplification``,
     ``max_deck_acceleration`` per speed and station) of all ``speeds`` (m/s, or strings with
@@ -90,7 +93,9 @@ def batched_speed_summary(
     :func:`railvib.studies.sweep.case_summary` of one run per speed. The deck acceleration uses
     the modes up to ``cutoff_frequency`` (Hz). Sine-mode decks have their forcing evaluated in
     the kernel, all speeds in one call (``closed_form=False``: the numpy forcing, as for every
-    other deck, in chunks of ``BATCH_SIZE`` speeds of similar run length)."""
+    other deck, in chunks of ``BATCH_SIZE`` speeds of similar run length). ``threads`` > 1
+    advances chunks of the speeds side by side (the compiled kernel releases the GIL); every
+    speed is advanced alone by the same code, so the results do not depend on it."""
     obstacle = batch_obstacle(scenario)
     if obstacle is not None:
         raise ModelError(f"this scenario cannot be batched over speed: {obstacle}")
@@ -116,27 +121,39 @@ def batched_speed_summary(
         alpha=float(streams[0].alpha), shapes=shapes, acceleration_shapes=shapes * keep,
     )  # fmt: skip
     diagonals = _diagonals(streams)
+    per_speed = dict(
+        start_time=np.array([stream.start_time for stream in streams]),
+        speed=np.array([stream.system.speed for stream in streams], dtype=float),
+        diagonal=np.array([diagonals[stream.time_step] for stream in streams]),
+        time_step=np.array([stream.time_step for stream in streams]),
+        n_steps=np.array([stream.n_steps for stream in streams], dtype=np.int64),
+    )  # fmt: skip
     maxima = BatchMaxima(*(np.empty((len(streams), shapes.shape[0])) for _ in range(3)))
     kernel = compiled_modal_batch_maxima() if compiled else modal_batch_maxima
-    lengths = np.array([len(stream) for stream in streams])
-    # numpy forcing: chunks of similar run length, so small, little-padded load arrays
-    order = np.argsort(lengths, kind="stable")
-    chunks = [order] if in_kernel else np.array_split(order, -(-order.size // BATCH_SIZE))
-    for chunk in chunks:
+
+    def advance(chunk: np.ndarray) -> None:
+        """Advance the speeds ``chunk`` (indices) and write their rows of ``maxima``."""
         force = np.zeros((chunk.size, 0 if in_kernel else lengths[chunk].max(), n))
         if not in_kernel:
             for row, i in enumerate(chunk):
                 force[row, : lengths[i]] = _forcing(streams[i].system, streams[i].times)
         part = BatchMaxima(*(np.empty((chunk.size, shapes.shape[0])) for _ in range(3)))
-        kernel(BatchInputs(
-            force=force, start_time=np.array([streams[i].times[0] for i in chunk]),
-            speed=np.array([streams[i].system.speed for i in chunk], dtype=float),
-            diagonal=np.array([diagonals[streams[i].time_step] for i in chunk]),
-            time_step=np.array([streams[i].time_step for i in chunk]),
-            n_steps=np.array([streams[i].n_steps for i in chunk], dtype=np.int64), **shared,
-        ), part)  # fmt: skip
+        kernel(BatchInputs(force=force, **{k: v[chunk] for k, v in per_speed.items()},
+                           **shared), part)  # fmt: skip
         for whole, values in zip(maxima, part, strict=True):
             whole[chunk] = values
+
+    lengths = per_speed["n_steps"] + 1
+    # in the kernel: one call; numpy forcing: chunks of BATCH_SIZE, bounding the load array;
+    # on threads: at least CHUNKS_PER_THREAD per thread, so threads that finish early take more
+    count = 1 if in_kernel else -(-lengths.size // BATCH_SIZE)
+    chunks = speed_chunks(lengths, max(count, CHUNKS_PER_THREAD * threads if threads > 1 else 1))
+    if threads > 1 and len(chunks) > 1:
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            list(pool.map(advance, chunks))
+    else:
+        for chunk in chunks:
+            advance(chunk)
     deflection, static, acceleration = maxima
     dims = ("speed", "station")
     stations = {k: v for k, v in bridge_coords(base).items() if v[0] == "station"}
@@ -149,6 +166,15 @@ def batched_speed_summary(
         },
         coords=coords,
     )
+
+
+def speed_chunks(lengths: np.ndarray, count: int) -> list[np.ndarray]:
+    """The speeds (indices into ``lengths``, their run lengths in steps) in ``count`` chunks
+    (fewer if there are fewer speeds) of similar run length, longest first: little padding of
+    the numpy forcing's load array, and threads that take chunks as they finish end
+    together."""
+    order = np.argsort(-lengths, kind="stable")
+    return np.array_split(order, min(count, order.size))
 
 
 def _diagonals(streams: list[StateStream]) -> dict[float, np.ndarray]:

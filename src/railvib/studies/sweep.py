@@ -195,10 +195,10 @@ def run_case(
     if batch and obstacle is not None and len(si_speeds) > 1:
         warnings.warn(f"{case.label}: running the {len(si_speeds)} speeds one at a time, "
                       f"not batched: {obstacle}", RailvibWarning, stacklevel=2)  # fmt: skip
+    threads = (workers or os.cpu_count() or 1) if executor == "threads" else 1
     if path == "forces":
-        summary = batched_speed_summary(model, si_speeds, cutoff_frequency)
+        summary = batched_speed_summary(model, si_speeds, cutoff_frequency, threads=threads)
     elif path == "coupled":
-        threads = (workers or os.cpu_count() or 1) if executor == "threads" else 1
         summary = coupled_speed_summary(model, si_speeds, cutoff_frequency, threads=threads)
     else:
         jobs = [(model, v, cutoff_frequency) for v in si_speeds]

@@ -109,8 +109,9 @@ def sweep(
     ] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("railvib_sweep"),
     executor: Annotated[
-        str, typer.Option(help="serial, threads (batched coupled speeds side by side) or "
-                          "process (cases or non-batchable speeds).")
+        str, typer.Option(help="serial, threads (the speeds of each case side by side: "
+                          "batched kernels release the GIL) or process (cases or "
+                          "non-batchable speeds).")
     ] = "serial",
     workers: Annotated[int | None, typer.Option(help="Threads or processes (default: the CPU "
                                                      "count).")] = None,

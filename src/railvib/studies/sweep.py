@@ -235,7 +235,11 @@ def sweep(
     EN 1990 A2.4.4.2.1's max(30 Hz, 1.5 f1, f3) to each case's bridge (every case must keep
     three modes: :func:`check_en1990_cutoff` says which field to change). ``done``
     holds summaries of cases already computed (resuming); ``on_case`` is called as each case
-    finishes.
+    finishes. ``executor="threads"`` advances the speeds of each case side by side on
+    ``workers`` threads (the batched kernels release the GIL; the results do not depend on the
+    number of threads); ``"process"`` runs the cases (or, for one case, its speeds) in
+    processes. The default is serial: on a 2-core machine shared with other jobs, threads
+    gained nothing (docs/performance.md).
     """
     vary = dict(vary or {})
     check_executor(executor)
@@ -245,8 +249,10 @@ def sweep(
     results = dict(done or {})
     grid = cases(scenario, vary, trains)
     todo = [case for case in grid if case.index not in results]
-    # parallel over cases when there are several, else over the speeds of the one case
-    by_case = executor != "serial" and len(todo) > 1
+    # threads: over the speeds of each case (where the batched kernels release the GIL) when
+    # there are several; processes: over the cases when there are several; else the other way
+    by_case = executor != "serial" and len(todo) > 1 and (executor == "process"
+                                                           or len(speeds) == 1)  # fmt: skip
     inner = "serial" if by_case else executor
     run = partial(run_case, scenario, speeds=speeds, cutoff_frequency=cutoff_frequency,
                   executor=inner, workers=workers, batch=batch)  # fmt: skip

@@ -6,7 +6,8 @@ Three timings, each tree in its own subprocess (``PYTHONPATH=<tree>/src``), the 
 alternating for ``--rounds`` rounds (minimum kept: the machine is shared):
 
 1. the ``railvib.studies.sweep`` call for 200 speeds (140–420 km/h) × 10 trains in a warm
-   process (kernels compiled and cached), with the share of it spent in the batched kernel;
+   process (kernels compiled and cached), serial with the share of it spent in the batched
+   kernel, and on 2 threads (``executor="threads", workers=2``; its maxima checked equal);
 2. the whole ``railvib sweep`` process for 141 speeds (``--vary speed=140:420:2km/h``):
    start-up, parsing, the ten cases, the files and plots it writes (and, for a tree that has
    it, ``--no-plots``: the tables and ``sweep.nc`` only);
@@ -58,8 +59,10 @@ def timed_kernel(*args):
     compiled(*args)
     kernel_s[0] += time.perf_counter() - start
 batched.compiled_modal_batch_maxima = lambda: timed_kernel
+threads = {"executor": "threads", "workers": 2}
 sweep(scenario, {"speed": speeds[:2]}, trains=trains[:1])  # warm
-best = kernel = float("inf")
+sweep(scenario, {"speed": speeds[:2]}, trains=trains[:1], **threads)
+best = kernel = on_threads = float("inf")
 for _ in range(3):
     kernel_s[0] = 0.0
     start = time.perf_counter()
@@ -67,7 +70,11 @@ for _ in range(3):
     seconds = time.perf_counter() - start
     if seconds < best:
         best, kernel = seconds, kernel_s[0]
-print(json.dumps({"sweep_s": best, "kernel_s": kernel,
+    start = time.perf_counter()
+    threaded = sweep(scenario, {"speed": speeds}, trains=trains, **threads)
+    on_threads = min(on_threads, time.perf_counter() - start)
+    assert threaded.max_deflection.equals(result.max_deflection)
+print(json.dumps({"sweep_s": best, "kernel_s": kernel, "threads_s": on_threads,
                   "peak_deflection": float(result.max_deflection.max()),
                   "peak_acceleration": float(result.max_deck_acceleration.max())}))
 """
@@ -247,6 +254,7 @@ def main() -> None:
     parser.add_argument("--tree", type=Path, default=Path(__file__).resolve().parents[1])
     parser.add_argument("--rounds", type=int, default=3, help="alternating subprocess rounds")
     args = parser.parse_args()
+    loads = os.getloadavg()
     folder = Path(tempfile.mkdtemp(prefix="railvib-hslm-"))
     (folder / "scenario.yaml").write_text(SCENARIO)
     trees = {"baseline": args.baseline.resolve(), "this tree": args.tree.resolve()}
@@ -263,9 +271,14 @@ def main() -> None:
     base, new = best["baseline"], best["this tree"]
     steps = low["steps"]
     print(f"HSLM-A1..A10, 20 m span, 3 modes, 2 s free vibration; minima of {args.rounds} "
-          f"alternating rounds; {steps / 1e6:.1f} M steps in the 200-speed sweep")  # fmt: skip
+          f"alternating rounds; {steps / 1e6:.1f} M steps in the 200-speed sweep; load "
+          f"average {loads[0]:.2f} at the start, {os.getloadavg()[0]:.2f} at the end "
+          f"({os.cpu_count()} CPUs)")  # fmt: skip
     print(f"  sweep() 10 x 200 speeds  baseline {base['sweep_s']:7.3f} s   this tree "
           f"{new['sweep_s']:7.3f} s   {base['sweep_s'] / new['sweep_s']:5.2f}x faster")
+    print(f"  the same on 2 threads    baseline {base['threads_s']:7.3f} s   this tree "
+          f"{new['threads_s']:7.3f} s   {base['sweep_s'] / new['threads_s']:5.2f}x the "
+          "baseline's serial")  # fmt: skip
     print(f"    of which the kernel    baseline {base['kernel_s']:7.3f} s   this tree "
           f"{new['kernel_s']:7.3f} s   ({new['kernel_s'] / steps * 1e9:.0f} ns/step; "
           f"baseline {base['kernel_s'] / steps * 1e9:.0f} ns/step)")  # fmt: skip

@@ -6,8 +6,9 @@ Three timings, each tree in its own subprocess (``PYTHONPATH=<tree>/src``), the 
 alternating for ``--rounds`` rounds (minimum kept: the machine is shared):
 
 1. the ``railvib.studies.sweep`` call for 200 speeds (140–420 km/h) × 10 trains in a warm
-   process (kernels compiled and cached), serial with the share of it spent in the batched
-   kernel, and on 2 threads (``executor="threads", workers=2``; its maxima checked equal);
+   process (kernels compiled and cached), serial with its process CPU time (steadier than the
+   wall time on a shared machine) and the share spent in the batched kernel, and on 2
+   threads (``executor="threads", workers=2``; its maxima checked equal);
 2. the whole ``railvib sweep`` process for 141 speeds (``--vary speed=140:420:2km/h``):
    start-up, parsing, the ten cases, the files and plots it writes (and, for a tree that has
    it, ``--no-plots``: the tables and ``sweep.nc`` only);
@@ -62,19 +63,20 @@ batched.compiled_modal_batch_maxima = lambda: timed_kernel
 threads = {"executor": "threads", "workers": 2}
 sweep(scenario, {"speed": speeds[:2]}, trains=trains[:1])  # warm
 sweep(scenario, {"speed": speeds[:2]}, trains=trains[:1], **threads)
-best = kernel = on_threads = float("inf")
+best = kernel = on_threads = cpu = float("inf")
 for _ in range(3):
     kernel_s[0] = 0.0
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     result = sweep(scenario, {"speed": speeds}, trains=trains)
     seconds = time.perf_counter() - start
+    cpu = min(cpu, time.process_time() - start_cpu)
     if seconds < best:
         best, kernel = seconds, kernel_s[0]
     start = time.perf_counter()
     threaded = sweep(scenario, {"speed": speeds}, trains=trains, **threads)
     on_threads = min(on_threads, time.perf_counter() - start)
     assert threaded.max_deflection.equals(result.max_deflection)
-print(json.dumps({"sweep_s": best, "kernel_s": kernel, "threads_s": on_threads,
+print(json.dumps({"sweep_s": best, "kernel_s": kernel, "threads_s": on_threads, "cpu_s": cpu,
                   "peak_deflection": float(result.max_deflection.max()),
                   "peak_acceleration": float(result.max_deck_acceleration.max())}))
 """
@@ -276,6 +278,8 @@ def main() -> None:
           f"({os.cpu_count()} CPUs)")  # fmt: skip
     print(f"  sweep() 10 x 200 speeds  baseline {base['sweep_s']:7.3f} s   this tree "
           f"{new['sweep_s']:7.3f} s   {base['sweep_s'] / new['sweep_s']:5.2f}x faster")
+    print(f"    its process CPU time   baseline {base['cpu_s']:7.3f} s   this tree "
+          f"{new['cpu_s']:7.3f} s   {base['cpu_s'] / new['cpu_s']:5.2f}x less")  # fmt: skip
     print(f"  the same on 2 threads    baseline {base['threads_s']:7.3f} s   this tree "
           f"{new['threads_s']:7.3f} s   {base['sweep_s'] / new['threads_s']:5.2f}x the "
           "baseline's serial")  # fmt: skip

@@ -10,6 +10,9 @@ import numpy as np
 
 from .._jit import jitable
 
+STATION_BLOCK = 256
+"""Steps whose modal states (q, f, q̈) are kept and folded into the station maxima together
+(:func:`fold_stations`)."""
 ANCHOR_STEPS = 64
 """Steps between exact evaluations of the sine phasors sin, cos(k_j v t) (rotated in between:
 the rotation's round-off, ~1e-16 a step, stays below ~1e-14)."""
@@ -35,8 +38,12 @@ def modal_batch_maxima(inputs, maxima):
     with the sums rebuilt when the run changes and the phasor (sin, cos)(k_j v t) evaluated
     exactly every ``ANCHOR_STEPS`` steps and rotated by k_j v h in between. The update is that
     of railvib._kernels.advance_block without coupled wheels, term for term, so the maxima
-    equal those of one-speed runs to round-off. Helpers get arrays, not the inputs tuple, and
-    the per-step work is written out in the loop: each helper call costs ~10 ns a step.
+    equal those of one-speed runs to round-off. The station values and their maxima are
+    taken ``STATION_BLOCK`` steps at a time from the modal states kept for them
+    (:func:`fold_stations`: the same sums and maxima in the same order as step by step,
+    vectorised over the steps). Helpers get arrays, not the inputs tuple, and the per-step
+    work is written out in the loop: each helper call costs ~10 ns a step, so helpers run
+    only at window changes and once per block.
     """
     damping, stiffness, diagonal = inputs.damping, inputs.stiffness, inputs.diagonal
     h, alpha, n_steps, start = inputs.time_step, inputs.alpha, inputs.n_steps, inputs.start_time
@@ -47,7 +54,9 @@ def modal_batch_maxima(inputs, maxima):
     beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
     n, n_stations = damping.shape[0], shapes.shape[0]
     y, yd, ydd, r_int, f = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
-    w_static = np.zeros(n)
+    kept_y, kept_f = np.empty((n, STATION_BLOCK)), np.empty((n, STATION_BLOCK))
+    kept_a, work = np.empty((n, STATION_BLOCK)), np.empty((3, STATION_BLOCK))
+    kept = 0  # steps kept for the next fold
     order, cos_part, sin_part = wheel_tables(inputs)
     sine, cosine, rotate_sin, rotate_cos = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
     sum_cos, sum_sin = np.zeros(n), np.zeros(n)
@@ -106,16 +115,47 @@ def modal_batch_maxima(inputs, maxima):
                     if alpha != 0.0:
                         r_int[j] = damping[j] * yd[j] + stiffness[j] * y[j] + f[j]
             for j in range(n):
-                w_static[j] = -f[j] / stiffness[j]
-            for i in range(n_stations):
-                w = ws = acc = 0.0
-                for j in range(n):
-                    w += y[j] * shapes[i, j]
-                    ws += w_static[j] * shapes[i, j]
-                    acc += ydd[j] * acceleration_shapes[i, j]
-                deflection[s, i] = max(deflection[s, i], -w)
-                static[s, i] = max(static[s, i], -ws)
-                acceleration[s, i] = max(acceleration[s, i], abs(acc))
+                kept_y[j, kept] = y[j]
+                kept_f[j, kept] = f[j]
+                kept_a[j, kept] = ydd[j]
+            kept += 1
+            if kept == STATION_BLOCK or k == n_steps[s]:
+                fold_stations(kept, kept_y, kept_f, kept_a, stiffness, shapes,
+                              acceleration_shapes, work, deflection[s], static[s],
+                              acceleration[s])
+                kept = 0
+
+
+@jitable
+def fold_stations(m, kept_y, kept_f, kept_a, stiffness, shapes, acceleration_shapes, work,
+                  deflection, static, acceleration):
+    """Fold the ``m`` kept steps (columns of ``kept_y``, ``kept_f``, ``kept_a``: q, f, q̈ by
+    mode) into the station maxima: per station i, w = Σ_j q_j φ_ij, w_static =
+    Σ_j (−f_j/ω_j²) φ_ij and a = Σ_j q̈_j ψ_ij are summed in mode order for each step
+    (the loops over the steps vectorise; no step's sum is reassociated), then
+    max(−w), max(−w_static), max|a| taken over the steps in step order: bit for bit the
+    values of folding every step as it is taken. ``kept_f`` is overwritten; ``work`` is
+    (3, ≥ m) scratch."""
+    n = kept_y.shape[0]
+    for j in range(n):
+        k_j = stiffness[j]
+        for k in range(m):
+            kept_f[j, k] = -kept_f[j, k] / k_j  # now w_static's modal part
+    for i in range(shapes.shape[0]):
+        for k in range(m):
+            work[0, k] = work[1, k] = work[2, k] = 0.0
+        for j in range(n):
+            phi, psi = shapes[i, j], acceleration_shapes[i, j]
+            for k in range(m):
+                work[0, k] += kept_y[j, k] * phi
+                work[1, k] += kept_f[j, k] * phi
+                work[2, k] += kept_a[j, k] * psi
+        d, st, a = deflection[i], static[i], acceleration[i]
+        for k in range(m):
+            d = max(d, -work[0, k])
+            st = max(st, -work[1, k])
+            a = max(a, abs(work[2, k]))
+        deflection[i], static[i], acceleration[i] = d, st, a
 
 
 @jitable

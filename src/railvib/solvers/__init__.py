@@ -1,7 +1,16 @@
 """Time integration of the coupled system and closed-form reference solutions."""
 
 from .effective_operator import EffectiveOperator
-from .newmark import State, StateBlock, StateStream, initial_state, integrate, static_state
+from .newmark import (
+    RunGrid,
+    State,
+    StateBlock,
+    StateStream,
+    initial_state,
+    integrate,
+    run_grid,
+    static_state,
+)
 from .time_step import (
     StepLimit,
     checked_time_step,
@@ -15,6 +24,7 @@ __all__ = [
     "EffectiveOperator",
     "PiecewiseLinear",
     "PoleResidue",
+    "RunGrid",
     "State",
     "StepLimit",
     "StateBlock",
@@ -25,6 +35,7 @@ __all__ = [
     "initial_state",
     "integrate",
     "pole_residue",
+    "run_grid",
     "static_state",
     "time_step_limits",
     "vehicle_response",

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 
@@ -210,6 +209,39 @@ def _step_source(system: CoupledSystem, given: float | None, time_step: float) -
             f"{limit.frequency:.6g} Hz)")  # fmt: skip
 
 
+@dataclass(frozen=True)
+class RunGrid:
+    """The time grid of a run: t_k = ``start_time`` + k ``time_step``, k = 0 … ``n_steps``."""
+
+    start_time: float
+    time_step: float
+    n_steps: int
+
+    def times(self) -> np.ndarray:
+        """t_0 … t_n as an array."""
+        return self.start_time + self.time_step * np.arange(self.n_steps + 1)
+
+
+def run_grid(system: CoupledSystem, time_step: float | None = None) -> RunGrid:
+    """The grid a run of ``system`` steps on (the :class:`StateStream`'s): the given
+    ``time_step`` (else ``solver.time_step``, else the default rule) checked against the
+    frequencies the outputs need (:func:`checked_time_step`), the irregularity's resolution
+    warned about, and the run refused (ModelError) when it exceeds ``solver.max_steps`` or
+    ``solver.max_memory``. A batched sweep reads only this of each speed's run."""
+    given = system.solver.time_step if time_step is None else time_step
+    step = checked_time_step(system, given)
+    if system.irregularity is not None:
+        warn_resolution(system.irregularity, system.speed, step)
+    check_steps(
+        system.solver, speed=system.speed, span=system.bridge.length,
+        train_length=float(system.wheel_distance.max(initial=0.0)), time_step=step,
+        values_per_step=values_per_step(system),
+        step_source=lambda: _step_source(system, given, step),
+    )  # fmt: skip
+    start = system.start_time
+    return RunGrid(start, step, int(np.ceil((system.end_time - start) / step - 1e-9)))
+
+
 class StateStream:
     """The states of a run from ``start_time`` to ``end_time``, one per step.
 
@@ -224,29 +256,11 @@ class StateStream:
         self, system: CoupledSystem, time_step: float | None = None, *, compiled: bool = True
     ) -> None:
         self.system = system
-        self.time_step = checked_time_step(
-            system, system.solver.time_step if time_step is None else time_step
-        )
+        grid = run_grid(system, time_step)
+        self.time_step, self.n_steps = grid.time_step, grid.n_steps
+        self.start_time, self.times = grid.start_time, grid.times()
         self.alpha = system.solver.hht_alpha
         self.compiled = compiled
-        if system.irregularity is not None:
-            warn_resolution(system.irregularity, system.speed, self.time_step)
-        given = system.solver.time_step if time_step is None else time_step
-        check_steps(
-            system.solver, speed=system.speed, span=system.bridge.length,
-            train_length=float(system.wheel_distance.max(initial=0.0)),
-            time_step=self.time_step, values_per_step=values_per_step(system),
-            step_source=lambda: _step_source(system, given, self.time_step),
-        )  # fmt: skip
-        self.start_time = system.start_time
-        span = system.end_time - self.start_time
-        self.n_steps = int(np.ceil(span / self.time_step - 1e-9))
-
-    @cached_property
-    def times(self) -> np.ndarray:
-        """The time grid t_k = start_time + k h, k = 0 … n_steps (built when first read: a
-        batched sweep reads only its start, step and length)."""
-        return self.start_time + self.time_step * np.arange(self.n_steps + 1)
 
     def __len__(self) -> int:
         return self.n_steps + 1

@@ -3,9 +3,10 @@
 With only moving forces, every mode is an independent scalar equation
 ``q̈_j + 2ζ_jω_j q̇_j + ω_j² q_j = −Σ_w P_w φ_j(v t − d_w)``, so all speeds of a sweep and all
 modes advance together along one array axis. Each speed keeps exactly the time grid and step of
-its own one-speed run (``StateStream``), and the recursion is the same HHT-α/Newmark update in
-the same form as the general integrator (railvib._kernels.advance_block with no coupled wheels),
-so a batched sweep equals the one-by-one runs to round-off. Every speed is assembled by
+its own one-speed run (:func:`railvib.solvers.run_grid`, the grid ``StateStream`` steps on),
+and the recursion is the same HHT-α/Newmark update in the same form as the general
+integrator (railvib._kernels.advance_block with no coupled wheels), so a batched sweep equals
+the one-by-one runs to round-off. Every speed is assembled by
 :func:`railvib.assembly.build.assemble_speeds`: the speed-independent parts (train, tables,
 modes, stations) once per case, the rest by the same code as :func:`railvib.assemble`
 (speed-dependent terms such as the centrifugal loads of a curved deck included), and the
@@ -27,7 +28,7 @@ from ..contracts import BatchInputs, BatchMaxima
 from ..errors import ModelError
 from ..results import bridge_coords
 from ..scenario import Scenario
-from ..solvers import EffectiveOperator, StateStream
+from ..solvers import EffectiveOperator, RunGrid, run_grid
 from ._batch_kernel import compiled_modal_batch_maxima, modal_batch_maxima
 from .fields import speeds_in_si
 
@@ -100,8 +101,10 @@ def batched_speed_summary(
     if obstacle is not None:
         raise ModelError(f"this scenario cannot be batched over speed: {obstacle}")
     speeds = speeds_in_si(speeds)
-    streams = [StateStream(system) for system in assemble_speeds(scenario, speeds)]
-    base = streams[0].system
+    systems = assemble_speeds(scenario, speeds)
+    grids = [run_grid(system) for system in systems]  # each speed's own run's grid
+    base = systems[0]
+    alpha = float(base.solver.hht_alpha)
     in_kernel = closed_form and sine_forcing_applies(base)
     shapes = base.structure.station_shapes(base.stations)
     n = base.n_modes
@@ -118,17 +121,17 @@ def batched_speed_summary(
         amplitudes=sine.amplitudes if in_kernel else none,
         per_lateral=sine.per_lateral if in_kernel else none,
         damping=constants.bridge_damping, stiffness=constants.bridge_stiffness,
-        alpha=float(streams[0].alpha), shapes=shapes, acceleration_shapes=shapes * keep,
+        alpha=alpha, shapes=shapes, acceleration_shapes=shapes * keep,
     )  # fmt: skip
-    diagonals = _diagonals(streams)
+    diagonals = _diagonals(systems, grids, alpha)
     per_speed = dict(
-        start_time=np.array([stream.start_time for stream in streams]),
-        speed=np.array([stream.system.speed for stream in streams], dtype=float),
-        diagonal=np.array([diagonals[stream.time_step] for stream in streams]),
-        time_step=np.array([stream.time_step for stream in streams]),
-        n_steps=np.array([stream.n_steps for stream in streams], dtype=np.int64),
+        start_time=np.array([grid.start_time for grid in grids]),
+        speed=np.array([system.speed for system in systems], dtype=float),
+        diagonal=np.array([diagonals[grid.time_step] for grid in grids]),
+        time_step=np.array([grid.time_step for grid in grids]),
+        n_steps=np.array([grid.n_steps for grid in grids], dtype=np.int64),
     )  # fmt: skip
-    maxima = BatchMaxima(*(np.empty((len(streams), shapes.shape[0])) for _ in range(3)))
+    maxima = BatchMaxima(*(np.empty((len(grids), shapes.shape[0])) for _ in range(3)))
     kernel = compiled_modal_batch_maxima() if compiled else modal_batch_maxima
 
     def advance(chunk: np.ndarray) -> None:
@@ -136,7 +139,7 @@ def batched_speed_summary(
         force = np.zeros((chunk.size, 0 if in_kernel else lengths[chunk].max(), n))
         if not in_kernel:
             for row, i in enumerate(chunk):
-                force[row, : lengths[i]] = _forcing(streams[i].system, streams[i].times)
+                force[row, : lengths[i]] = _forcing(systems[i], grids[i].times())
         part = BatchMaxima(*(np.empty((chunk.size, shapes.shape[0])) for _ in range(3)))
         kernel(BatchInputs(force=force, **{k: v[chunk] for k, v in per_speed.items()},
                            **shared), part)  # fmt: skip
@@ -177,14 +180,15 @@ def speed_chunks(lengths: np.ndarray, count: int) -> list[np.ndarray]:
     return np.array_split(order, min(count, order.size))
 
 
-def _diagonals(streams: list[StateStream]) -> dict[float, np.ndarray]:
+def _diagonals(systems: list, grids: list[RunGrid], alpha: float) -> dict[float, np.ndarray]:
     """The effective operator's diagonal 1 + (1+α)(γh 2ζω + βh²ω²) for each time step h of
-    ``streams`` (moving forces have no vehicle DOFs, so it depends on h alone)."""
+    ``grids`` (of the first of ``systems`` with it: moving forces have no vehicle DOFs, so it
+    depends on h alone)."""
     out = {}
-    for stream in streams:
-        h, alpha = stream.time_step, stream.alpha
+    for system, grid in zip(systems, grids, strict=True):
+        h = grid.time_step
         if h not in out:
             beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
             w_c, w_k = (1 + alpha) * gamma * h, (1 + alpha) * beta * h**2
-            out[h] = EffectiveOperator(stream.system, 1.0, w_c, w_k).diagonal
+            out[h] = EffectiveOperator(system, 1.0, w_c, w_k).diagonal
     return out

@@ -3,9 +3,10 @@
 With only moving forces, every mode is an independent scalar equation
 ``q̈_j + 2ζ_jω_j q̇_j + ω_j² q_j = −Σ_w P_w φ_j(v t − d_w)``, so all speeds of a sweep and all
 modes advance together along one array axis. Each speed keeps exactly the time grid and step of
-its own one-speed run (``StateStream``), and the recursion is the same HHT-α/Newmark update in
-the same form as the general integrator (railvib._kernels.advance_block with no coupled wheels),
-so a batched sweep equals the one-by-one runs to round-off. Every speed is assembled by
+its own one-speed run (:func:`railvib.solvers.run_grid`, the grid ``StateStream`` steps on),
+and the recursion is the same HHT-α/Newmark update in the same form as the general
+integrator (railvib._kernels.advance_block with no coupled wheels), so a batched sweep equals
+the one-by-one runs to round-off. Every speed is assembled by
 :func:`railvib.assembly.build.assemble_speeds`: the speed-independent parts (train, tables,
 modes, stations) once per case, the rest by the same code as :func:`railvib.assemble`
 (speed-dependent terms such as the centrifugal loads of a curved deck included), and the
@@ -17,6 +18,8 @@ and the sweep then runs one speed at a time (and says so).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 import xarray as xr
 
@@ -25,11 +28,12 @@ from ..contracts import BatchInputs, BatchMaxima
 from ..errors import ModelError
 from ..results import bridge_coords
 from ..scenario import Scenario
-from ..solvers import EffectiveOperator, StateStream
+from ..solvers import EffectiveOperator, RunGrid, run_grid
 from ._batch_kernel import compiled_modal_batch_maxima, modal_batch_maxima
 from .fields import speeds_in_si
 
 BATCH_SIZE = 32  # speeds advanced together with the numpy forcing
+CHUNKS_PER_THREAD = 4  # chunks of speeds per thread
 
 
 def batch_obstacle(scenario: Scenario) -> str | None:
@@ -82,7 +86,7 @@ def sine_forcing_applies(system) -> bool:
 
 def batched_speed_summary(
     scenario: Scenario, speeds, cutoff_frequency: float | None = None,
-    *, compiled: bool = True, closed_form: bool = True,
+    *, compiled: bool = True, closed_form: bool = True, threads: int = 1,
 ) -> xr.Dataset:  # fmt: skip
     """The sweep summary (``max_deflection``, ``dynamic_amplification``,
     ``max_deck_acceleration`` per speed and station) of all ``speeds`` (m/s, or strings with
@@ -90,13 +94,17 @@ def batched_speed_summary(
     :func:`railvib.studies.sweep.case_summary` of one run per speed. The deck acceleration uses
     the modes up to ``cutoff_frequency`` (Hz). Sine-mode decks have their forcing evaluated in
     the kernel, all speeds in one call (``closed_form=False``: the numpy forcing, as for every
-    other deck, in chunks of ``BATCH_SIZE`` speeds of similar run length)."""
+    other deck, in chunks of ``BATCH_SIZE`` speeds of similar run length). ``threads`` > 1
+    advances chunks of the speeds side by side (the compiled kernel releases the GIL); every
+    speed is advanced alone by the same code, so the results do not depend on it."""
     obstacle = batch_obstacle(scenario)
     if obstacle is not None:
         raise ModelError(f"this scenario cannot be batched over speed: {obstacle}")
     speeds = speeds_in_si(speeds)
-    streams = [StateStream(system) for system in assemble_speeds(scenario, speeds)]
-    base = streams[0].system
+    systems = assemble_speeds(scenario, speeds)
+    grids = [run_grid(system) for system in systems]  # each speed's own run's grid
+    base = systems[0]
+    alpha = float(base.solver.hht_alpha)
     in_kernel = closed_form and sine_forcing_applies(base)
     shapes = base.structure.station_shapes(base.stations)
     n = base.n_modes
@@ -113,30 +121,42 @@ def batched_speed_summary(
         amplitudes=sine.amplitudes if in_kernel else none,
         per_lateral=sine.per_lateral if in_kernel else none,
         damping=constants.bridge_damping, stiffness=constants.bridge_stiffness,
-        alpha=float(streams[0].alpha), shapes=shapes, acceleration_shapes=shapes * keep,
+        alpha=alpha, shapes=shapes, acceleration_shapes=shapes * keep,
     )  # fmt: skip
-    diagonals = _diagonals(streams)
-    maxima = BatchMaxima(*(np.empty((len(streams), shapes.shape[0])) for _ in range(3)))
+    diagonals = _diagonals(systems, grids, alpha)
+    per_speed = dict(
+        start_time=np.array([grid.start_time for grid in grids]),
+        speed=np.array([system.speed for system in systems], dtype=float),
+        diagonal=np.array([diagonals[grid.time_step] for grid in grids]),
+        time_step=np.array([grid.time_step for grid in grids]),
+        n_steps=np.array([grid.n_steps for grid in grids], dtype=np.int64),
+    )  # fmt: skip
+    maxima = BatchMaxima(*(np.empty((len(grids), shapes.shape[0])) for _ in range(3)))
     kernel = compiled_modal_batch_maxima() if compiled else modal_batch_maxima
-    lengths = np.array([len(stream) for stream in streams])
-    # numpy forcing: chunks of similar run length, so small, little-padded load arrays
-    order = np.argsort(lengths, kind="stable")
-    chunks = [order] if in_kernel else np.array_split(order, -(-order.size // BATCH_SIZE))
-    for chunk in chunks:
+
+    def advance(chunk: np.ndarray) -> None:
+        """Advance the speeds ``chunk`` (indices) and write their rows of ``maxima``."""
         force = np.zeros((chunk.size, 0 if in_kernel else lengths[chunk].max(), n))
         if not in_kernel:
             for row, i in enumerate(chunk):
-                force[row, : lengths[i]] = _forcing(streams[i].system, streams[i].times)
+                force[row, : lengths[i]] = _forcing(systems[i], grids[i].times())
         part = BatchMaxima(*(np.empty((chunk.size, shapes.shape[0])) for _ in range(3)))
-        kernel(BatchInputs(
-            force=force, start_time=np.array([streams[i].times[0] for i in chunk]),
-            speed=np.array([streams[i].system.speed for i in chunk], dtype=float),
-            diagonal=np.array([diagonals[streams[i].time_step] for i in chunk]),
-            time_step=np.array([streams[i].time_step for i in chunk]),
-            n_steps=np.array([streams[i].n_steps for i in chunk], dtype=np.int64), **shared,
-        ), part)  # fmt: skip
+        kernel(BatchInputs(force=force, **{k: v[chunk] for k, v in per_speed.items()},
+                           **shared), part)  # fmt: skip
         for whole, values in zip(maxima, part, strict=True):
             whole[chunk] = values
+
+    lengths = per_speed["n_steps"] + 1
+    # in the kernel: one call; numpy forcing: chunks of BATCH_SIZE, bounding the load array;
+    # on threads: at least CHUNKS_PER_THREAD per thread, so threads that finish early take more
+    count = 1 if in_kernel else -(-lengths.size // BATCH_SIZE)
+    chunks = speed_chunks(lengths, max(count, CHUNKS_PER_THREAD * threads if threads > 1 else 1))
+    if threads > 1 and len(chunks) > 1:
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            list(pool.map(advance, chunks))
+    else:
+        for chunk in chunks:
+            advance(chunk)
     deflection, static, acceleration = maxima
     dims = ("speed", "station")
     stations = {k: v for k, v in bridge_coords(base).items() if v[0] == "station"}
@@ -151,14 +171,24 @@ def batched_speed_summary(
     )
 
 
-def _diagonals(streams: list[StateStream]) -> dict[float, np.ndarray]:
+def speed_chunks(lengths: np.ndarray, count: int) -> list[np.ndarray]:
+    """The speeds (indices into ``lengths``, their run lengths in steps) in ``count`` chunks
+    (fewer if there are fewer speeds) of similar run length, longest first: little padding of
+    the numpy forcing's load array, and threads that take chunks as they finish end
+    together."""
+    order = np.argsort(-lengths, kind="stable")
+    return np.array_split(order, min(count, order.size))
+
+
+def _diagonals(systems: list, grids: list[RunGrid], alpha: float) -> dict[float, np.ndarray]:
     """The effective operator's diagonal 1 + (1+α)(γh 2ζω + βh²ω²) for each time step h of
-    ``streams`` (moving forces have no vehicle DOFs, so it depends on h alone)."""
+    ``grids`` (of the first of ``systems`` with it: moving forces have no vehicle DOFs, so it
+    depends on h alone)."""
     out = {}
-    for stream in streams:
-        h, alpha = stream.time_step, stream.alpha
+    for system, grid in zip(systems, grids, strict=True):
+        h = grid.time_step
         if h not in out:
             beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
             w_c, w_k = (1 + alpha) * gamma * h, (1 + alpha) * beta * h**2
-            out[h] = EffectiveOperator(stream.system, 1.0, w_c, w_k).diagonal
+            out[h] = EffectiveOperator(system, 1.0, w_c, w_k).diagonal
     return out

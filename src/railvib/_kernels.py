@@ -60,10 +60,18 @@ def coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, out):
         u[rc.free[i]], ud[rc.free[i]], udd[rc.free[i]] = y[n + i], yd[n + i], ydd[n + i]
     for i in range(rc.rigid_wheel.size):
         w, d = rc.rigid_wheel[i], rc.rigid_dof[i]
-        s0, s1, s2 = shapes[0, w], shapes[1, w], shapes[2, w]
-        z, s1y = _dot(s0, y), _dot(s1, y)
-        zd = _dot(s0, yd) + v * s1y
-        zdd = _dot(s0, ydd) + 2 * v * _dot(s1, yd) + v * v * _dot(s2, y)
+        if n > 32:
+            s0, s1, s2 = shapes[0, w], shapes[1, w], shapes[2, w]
+            z, s1y = _dot(s0, y), _dot(s1, y)
+            zd = _dot(s0, yd) + v * s1y
+            zdd = _dot(s0, ydd) + 2 * v * _dot(s1, yd) + v * v * _dot(s2, y)
+        else:  # one pass over the few modes
+            z = zd = zdd = 0.0
+            for j in range(n):
+                z += shapes[0, w, j] * y[j]
+                zd += shapes[0, w, j] * yd[j] + v * shapes[1, w, j] * y[j]
+                zdd += (shapes[0, w, j] * ydd[j] + 2 * v * shapes[1, w, j] * yd[j]
+                        + v * v * shapes[2, w, j] * y[j])  # fmt: skip
         u[d], ud[d], udd[d] = (
             z + profile[k, 0, w],
             zd + v * profile[k, 1, w],
@@ -183,11 +191,12 @@ def solve_factors(shapes, sc, scratch):
     effective solve at the wheel shapes ``shapes`` (3, W, n) of :mod:`railvib.solvers.
     effective_operator` that change with the step only: the wheels on the deck (zero shape
     rows drop out of the r×r system, so its size r_on is the number of coupled wheels on the
-    deck), D⁻¹U, Vᵀ = Z Ξ and (I + Vᵀ D⁻¹ U)⁻¹. O(r_on² n) once per step; every solve of the
-    step (predictor, law iterations) reuses them (``sc``: :class:`~railvib.contracts.
-    SolveConstants`). A call, not inlined: inlined into :func:`advance_block` (numba 0.68)
-    its results were wrong once two wheels were on the deck, while the same source called, or
-    run as NumPy, was right (``tests/unit/test_integrator.py`` compares the two paths)."""
+    deck), D⁻¹U, Vᵀ = Z Ξ and the capacitance matrix I + Vᵀ D⁻¹ U. O(r_on² n) once per step;
+    every solve of the step (predictor, law iterations) reuses them (``sc``:
+    :class:`~railvib.contracts.SolveConstants`). A call, not inlined: inlined into
+    :func:`advance_block` (numba 0.68) its results were wrong once two wheels were on the deck,
+    while the same source called, or run as NumPy, was right (``tests/unit/test_integrator.py``
+    compares the two paths)."""
     n, speed, coupled, diagonal = sc.n_modes, sc.speed, sc.coupled, sc.diagonal
     r = coupled.size
     on = scratch.on
@@ -215,18 +224,17 @@ def solve_factors(shapes, sc, scratch):
                 for j in range(n):
                     vt[p, j] += (z0 * shapes[0, w, j] + z1 * shapes[1, w, j]
                                  + z2 * shapes[2, w, j])  # fmt: skip
-    if n_on == 1:  # the scalar case, without BLAS's and LAPACK's call overheads
-        scalar = 1.0 + _dot(vt[0], d_inv_u[0])
-        scratch.inverse[0, 0] = 1.0 / scalar
-        scratch.count[1] = 0 if np.isfinite(scalar) else 1
-    elif n_on > 1:
-        capacitance = np.dot(vt, d_inv_u.T)  # Vᵀ D⁻¹ U
+    capacitance = scratch.capacitance[:n_on, :n_on]  # I + Vᵀ D⁻¹ U
+    if n > 32:
+        capacitance[:, :] = np.dot(vt, d_inv_u.T)  # one BLAS gemm
+    else:
         for p in range(n_on):
-            capacitance[p, p] += 1.0
-        if np.all(np.isfinite(capacitance)):
-            scratch.inverse[:n_on, :n_on] = np.linalg.inv(capacitance)
-        else:
-            scratch.count[1] = 1  # reported by the integrator as a NumericalError
+            for c in range(n_on):
+                capacitance[p, c] = _dot(vt[p], d_inv_u[c])
+    for p in range(n_on):
+        capacitance[p, p] += 1.0
+    if not np.all(np.isfinite(capacitance)):
+        scratch.count[1] = 1  # reported by the integrator as a NumericalError
 
 
 @jitable(inline="always")
@@ -265,17 +273,21 @@ def effective_solve(b, shapes, sc, scratch, out):
         d_inv_c[j] /= diagonal[j]
         out[j] = d_inv_c[j]
     # (inlined into the step: no early return, and no names of the step's variables)
-    d_inv_u, vt, inverse, vt_c = scratch.u, scratch.v, scratch.inverse, scratch.rhs
+    d_inv_u, vt, vt_c = scratch.u, scratch.v, scratch.rhs[:n_on]
     finite = scratch.count[1] == 0
     for p in range(n_on):
         vt_c[p] = _dot(vt[p], d_inv_c)  # Vᵀ D⁻¹ c
         finite = finite and np.isfinite(vt_c[p])
-    for c in range(n_on if finite else 0):  # D⁻¹c − D⁻¹U (I + Vᵀ D⁻¹ U)⁻¹ Vᵀ D⁻¹ c
-        x = 0.0
-        for p in range(n_on):
-            x += inverse[c, p] * vt_c[p]
+    # D⁻¹c − D⁻¹U (I + Vᵀ D⁻¹ U)⁻¹ Vᵀ D⁻¹ c
+    if finite and n_on == 1:  # the scalar case, without LAPACK's call overhead
+        x0 = vt_c[0] / scratch.capacitance[0, 0]
         for j in range(n):
-            out[j] -= d_inv_u[c, j] * x
+            out[j] -= d_inv_u[0, j] * x0
+    elif finite and n_on > 1:
+        x = np.linalg.solve(scratch.capacitance[:n_on, :n_on], vt_c)
+        for c in range(n_on):
+            for j in range(n):
+                out[j] -= d_inv_u[c, j] * x[c]
     for i in range(m):  # u = S_ff⁻¹ b_f − (S_ff⁻¹ P) Ξ q, over the non-zero entries
         total = 0.0
         for e in range(sc.inverse_start[i], sc.inverse_start[i + 1]):

@@ -182,7 +182,7 @@ class StepScratch(NamedTuple):
     count: np.ndarray  # (2,) int: [wheels on the deck r_on, 1 when the factors are not finite]
     u: np.ndarray  # (W, n) D⁻¹U: φ_j(x_w) / D_j, rows of the wheels on the deck
     v: np.ndarray  # (W, n) Vᵀ = Z Ξ, likewise
-    inverse: np.ndarray  # (W, W) (I + Vᵀ D⁻¹ U)⁻¹ (r_on × r_on)
+    capacitance: np.ndarray  # (W, W) I + Vᵀ D⁻¹ U (r_on × r_on)
     g: np.ndarray  # (W,) per solve: (H S_ff⁻¹) b_f
     c: np.ndarray  # (n,) per solve: D⁻¹ (b_q − Φ_Wᵀ g)
     rhs: np.ndarray  # (W,) per solve: Vᵀ D⁻¹ c

@@ -5,8 +5,8 @@ integrator): one source, two executions. Their inputs and outputs are the named 
 :mod:`railvib.contracts`; force laws are called through :mod:`railvib.laws.dispatch`.
 
 * :func:`coupled_residual` -- R(y, ẏ, ÿ, t), see :mod:`railvib.assembly.system`;
-* :func:`effective_solve` -- S d = b by elimination + Woodbury, see
-  :mod:`railvib.solvers.effective_operator`;
+* :func:`railvib._effective_solve.effective_solve` -- S d = b by elimination + Woodbury, see
+  :mod:`railvib.solvers.effective_operator` (its factors once per step: ``solve_factors``);
 * :func:`railvib._wheel_shapes.wheel_shapes` -- the mode shapes at the wheels in the step loop
   (sines, Hermite elements);
 * :func:`advance_block` -- HHT-α / Newmark steps over a block, see :mod:`railvib.solvers.newmark`.
@@ -22,6 +22,7 @@ from functools import cache
 
 import numpy as np
 
+from ._effective_solve import dot, effective_solve, solution, solve_factors
 from ._jit import jitable
 from ._unmanaged import unmanaged
 from ._wheel_shapes import shape_table, wheel_shapes
@@ -62,9 +63,9 @@ def coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, out):
         w, d = rc.rigid_wheel[i], rc.rigid_dof[i]
         if n > 32:
             s0, s1, s2 = shapes[0, w], shapes[1, w], shapes[2, w]
-            z, s1y = _dot(s0, y), _dot(s1, y)
-            zd = _dot(s0, yd) + v * s1y
-            zdd = _dot(s0, ydd) + 2 * v * _dot(s1, yd) + v * v * _dot(s2, y)
+            z, s1y = dot(s0, y), dot(s1, y)
+            zd = dot(s0, yd) + v * s1y
+            zdd = dot(s0, ydd) + 2 * v * dot(s1, yd) + v * v * dot(s2, y)
         else:  # one pass over the few modes
             z = zd = zdd = 0.0
             for j in range(n):
@@ -96,8 +97,8 @@ def coupled_residual(y, yd, ydd, shapes, k, inputs, rc, work, out):
                                     + _vehicle_row(rc, d, u, ud, udd))  # fmt: skip
     for i in range(rc.contact_wheel.size):
         w, d = rc.contact_wheel[i], rc.contact_dof[i]
-        gap = u[d] - profile[k, 0, w] - _dot(shapes[0, w], y)
-        rate = ud[d] - v * profile[k, 1, w] - _dot(shapes[0, w], yd) - v * _dot(shapes[1, w], y)
+        gap = u[d] - profile[k, 0, w] - dot(shapes[0, w], y)
+        rate = ud[d] - v * profile[k, 1, w] - dot(shapes[0, w], yd) - v * dot(shapes[1, w], y)
         work.contact_gap[w], work.contact_rate[w] = gap, rate
         force[w] = -law_force(rc.contact_law[i], rc.contact_parameters, i, gap, rate)
     if rc.rail_wheel.size:  # (a call passes the contracts by value: skip it when empty)
@@ -183,133 +184,6 @@ def _rail_links(y, yd, u, ud, k, inputs, rc, work):
         for j in range(n_vehicle):
             work.element_load[j] -= (rc.rail_rows[c, 0, j] * fx + rc.rail_rows[c, 1, j] * fy
                                      + rc.rail_rows[c, 2, j] * mz)  # fmt: skip
-
-
-@jitable
-def solve_factors(shapes, sc, scratch):
-    """Write into ``scratch`` (:class:`~railvib.contracts.StepScratch`) the factors of the
-    effective solve at the wheel shapes ``shapes`` (3, W, n) of :mod:`railvib.solvers.
-    effective_operator` that change with the step only: the wheels on the deck (zero shape
-    rows drop out of the r×r system, so its size r_on is the number of coupled wheels on the
-    deck), D⁻¹U, Vᵀ = Z Ξ and the capacitance matrix I + Vᵀ D⁻¹ U. O(r_on² n) once per step;
-    every solve of the step (predictor, law iterations) reuses them (``sc``:
-    :class:`~railvib.contracts.SolveConstants`). A call, not inlined: inlined into
-    :func:`advance_block` (numba 0.68) its results were wrong once two wheels were on the deck,
-    while the same source called, or run as NumPy, was right (``tests/unit/test_integrator.py``
-    compares the two paths)."""
-    n, speed, coupled, diagonal = sc.n_modes, sc.speed, sc.coupled, sc.diagonal
-    r = coupled.size
-    on = scratch.on
-    n_on = 0
-    for i in range(r):
-        w = coupled[i]
-        for j in range(n):
-            if shapes[0, w, j] != 0.0 or shapes[1, w, j] != 0.0 or shapes[2, w, j] != 0.0:
-                on[n_on] = i
-                n_on += 1
-                break
-    scratch.count[0], scratch.count[1] = n_on, 0
-    d_inv_u, vt = scratch.u[:n_on], scratch.v[:n_on]
-    for p in range(n_on):
-        w = coupled[on[p]]
-        for j in range(n):
-            d_inv_u[p, j] = shapes[0, w, j] / diagonal[j]
-    vt[:, :] = 0.0
-    for p in range(n_on):
-        for c in range(n_on):
-            w = coupled[on[c]]
-            z0, z1, z2 = sc.z[on[p], on[c]], sc.z[on[p], r + on[c]], sc.z[on[p], 2 * r + on[c]]
-            if z0 != 0.0 or z1 != 0.0 or z2 != 0.0:  # (else wheels of different vehicles)
-                z1, z2 = z1 * speed, z2 * speed**2
-                for j in range(n):
-                    vt[p, j] += (z0 * shapes[0, w, j] + z1 * shapes[1, w, j]
-                                 + z2 * shapes[2, w, j])  # fmt: skip
-    capacitance = scratch.capacitance[:n_on, :n_on]  # I + Vᵀ D⁻¹ U
-    if n > 32:
-        capacitance[:, :] = np.dot(vt, d_inv_u.T)  # one BLAS gemm
-    else:
-        for p in range(n_on):
-            for c in range(n_on):
-                capacitance[p, c] = _dot(vt[p], d_inv_u[c])
-    for p in range(n_on):
-        capacitance[p, p] += 1.0
-    if not np.all(np.isfinite(capacitance)):
-        scratch.count[1] = 1  # reported by the integrator as a NumericalError
-
-
-@jitable(inline="always")
-def _dot(a, b):
-    """Σ_j a_j b_j over the entries of the 1-D array a (b may be longer: a state y whose first
-    n entries are the modes); BLAS above 32 terms, a loop below (the call costs more)."""
-    if a.size > 32:
-        return np.dot(a, b[: a.size])
-    total = 0.0
-    for i in range(a.size):
-        total += a[i] * b[i]
-    return total
-
-
-@jitable(inline="always")
-def effective_solve(b, shapes, sc, scratch, out):
-    """Write into ``out`` the d with S d = b, by the elimination and Woodbury identity of
-    :mod:`railvib.solvers.effective_operator`, with the step's factors in ``scratch`` (written
-    by :func:`solve_factors` for these ``shapes``): O(r_on n) per solve."""
-    n, speed, coupled, diagonal = sc.n_modes, sc.speed, sc.coupled, sc.diagonal
-    m, r = b.size - n, coupled.size
-    n_on, on = scratch.count[0], scratch.on
-    g = scratch.g  # (H S_ff⁻¹) b_f
-    for i in range(r):
-        g[i] = 0.0
-        for e in range(sc.coupling_start[i], sc.coupling_start[i + 1]):
-            g[i] += sc.coupling_value[e] * b[n + sc.coupling_column[e]]
-    d_inv_c = scratch.c  # D⁻¹ (b_q − Φ_Wᵀ g)
-    for j in range(n):
-        d_inv_c[j] = b[j]
-    for p in range(n_on):
-        w, factor = coupled[on[p]], g[on[p]]
-        for j in range(n):
-            d_inv_c[j] -= shapes[0, w, j] * factor
-    for j in range(n):
-        d_inv_c[j] /= diagonal[j]
-        out[j] = d_inv_c[j]
-    # (inlined into the step: no early return, and no names of the step's variables)
-    d_inv_u, vt, vt_c = scratch.u, scratch.v, scratch.rhs[:n_on]
-    finite = scratch.count[1] == 0
-    for p in range(n_on):
-        vt_c[p] = _dot(vt[p], d_inv_c)  # Vᵀ D⁻¹ c
-        finite = finite and np.isfinite(vt_c[p])
-    # D⁻¹c − D⁻¹U (I + Vᵀ D⁻¹ U)⁻¹ Vᵀ D⁻¹ c
-    if finite and n_on == 1:  # the scalar case, without LAPACK's call overhead
-        x0 = vt_c[0] / scratch.capacitance[0, 0]
-        for j in range(n):
-            out[j] -= d_inv_u[0, j] * x0
-    elif finite and n_on > 1:
-        x = np.linalg.solve(scratch.capacitance[:n_on, :n_on], vt_c)
-        for c in range(n_on):
-            for j in range(n):
-                out[j] -= d_inv_u[c, j] * x[c]
-    for i in range(m):  # u = S_ff⁻¹ b_f − (S_ff⁻¹ P) Ξ q, over the non-zero entries
-        total = 0.0
-        for e in range(sc.inverse_start[i], sc.inverse_start[i + 1]):
-            total += sc.inverse_value[e] * b[n + sc.inverse_column[e]]
-        out[n + i] = total
-    modal = out[:n]
-    for c in range(n_on):  # wheel by wheel: Ξ q at the wheel (φ, vφ', v²φ'' · q), then rows
-        w, col = coupled[on[c]], on[c]
-        at0 = _dot(shapes[0, w], modal)
-        at1, at2 = speed * _dot(shapes[1, w], modal), speed**2 * _dot(shapes[2, w], modal)
-        for e in range(sc.response_start[col], sc.response_start[col + 1]):
-            i = sc.response_row[e]
-            out[n + i] -= (sc.s_ff_inv_p[i, col] * at0 + sc.s_ff_inv_p[i, r + col] * at1
-                           + sc.s_ff_inv_p[i, 2 * r + col] * at2)  # fmt: skip
-    if not finite:
-        out[:] = np.nan  # reported by the integrator as a NumericalError
-
-
-def solution(b, shapes, sc, scratch, out):
-    """:func:`solve_factors` then :func:`effective_solve`: one solve from Python."""
-    solve_factors(shapes, sc, scratch)
-    effective_solve(b, shapes, sc, scratch, out)
 
 
 @jitable(inline="always")
@@ -453,7 +327,8 @@ def _kernel_sources_digest() -> str:
     from pathlib import Path
 
     here = Path(__file__).parent
-    files = [Path(__file__), here / "_wheel_shapes.py", here / "contracts.py",
+    files = [Path(__file__), here / "_effective_solve.py", here / "_wheel_shapes.py",
+             here / "contracts.py",
              here / "_jit.py", here / "_unmanaged.py", *sorted((here / "laws").glob("*.py"))]
     digest = hashlib.sha256()
     for path in files:

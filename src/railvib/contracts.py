@@ -62,7 +62,7 @@ class ResidualConstants(NamedTuple):
 
 
 class SolveConstants(NamedTuple):
-    """Constants of the effective solve S d = b (``railvib._kernels.effective_solve``)."""
+    """Constants of the effective solve S d = b (``railvib._effective_solve.effective_solve``)."""
 
     coupled: np.ndarray  # wheels coupled to the deck: rigid, then contact-law wheels
     n_modes: int

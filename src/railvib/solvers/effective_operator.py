@@ -25,7 +25,8 @@ from functools import cached_property
 
 import numpy as np
 
-from .._kernels import compiled_solve, solution
+from .._effective_solve import solution
+from .._kernels import compiled_solve
 from ..assembly import CoupledSystem, WheelPoints
 from ..contracts import SolveConstants, sparse_rows, step_scratch
 from ..errors import ModelError

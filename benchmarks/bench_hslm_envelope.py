@@ -61,13 +61,13 @@ def timed_kernel(*args):
     kernel_s[0] += time.perf_counter() - start
 batched.compiled_modal_batch_maxima = lambda: timed_kernel
 threads = {"executor": "threads", "workers": 2}
-sweep(scenario, {"speed": speeds[:2]}, trains=trains[:1])  # warm
+sweep(scenario, {"speed": speeds[:2]}, trains=trains[:1], executor="serial")  # warm
 sweep(scenario, {"speed": speeds[:2]}, trains=trains[:1], **threads)
 best = kernel = on_threads = cpu = float("inf")
 for _ in range(3):
     kernel_s[0] = 0.0
     start, start_cpu = time.perf_counter(), time.process_time()
-    result = sweep(scenario, {"speed": speeds}, trains=trains)
+    result = sweep(scenario, {"speed": speeds}, trains=trains, executor="serial")
     seconds = time.perf_counter() - start
     cpu = min(cpu, time.process_time() - start_cpu)
     if seconds < best:

@@ -109,10 +109,10 @@ def sweep(
     ] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("railvib_sweep"),
     executor: Annotated[
-        str, typer.Option(help="serial, threads (the speeds of each case side by side: "
-                          "batched kernels release the GIL) or process (cases or "
-                          "non-batchable speeds).")
-    ] = "serial",
+        str, typer.Option(help="auto (batched speeds of each case side by side on threads, "
+                          "the rest serial), serial, threads (also non-batchable speeds) "
+                          "or process (cases or non-batchable speeds).")
+    ] = "auto",
     workers: Annotated[int | None, typer.Option(help="Threads or processes (default: the CPU "
                                                      "count).")] = None,
     track: Annotated[

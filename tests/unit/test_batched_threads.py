@@ -4,7 +4,8 @@ Every speed is advanced alone, from rest, by the same compiled kernel (released 
 ``nogil``), whichever chunk of speeds a thread takes, so the summaries of any number of
 threads and any chunking must be identical (``xarray.testing.assert_identical``, no
 tolerance), for the in-kernel sine forcing and for the numpy forcing, within one case
-(``threads``) and over the cases of a sweep (``executor="threads"``).
+(``threads``) and over the cases of a sweep (``executor="threads"``, and the default
+``"auto"``).
 """
 
 from __future__ import annotations
@@ -37,14 +38,17 @@ def test_any_number_of_threads_gives_identical_results(closed_form):
         xr.testing.assert_identical(serial, threaded)
 
 
-def test_sweep_on_threads_equals_serial_over_cases_and_over_speeds():
+@pytest.mark.parametrize("executor", ["auto", "threads"])
+def test_sweep_on_threads_equals_serial_over_cases_and_over_speeds(executor):
+    """The default ``auto`` (the speeds of each case on threads) and ``threads`` (also over
+    the cases) against ``serial``."""
     model = moving_forces()
     vary = {"speed": SPEEDS, "bridge.damping_ratio": [0.01, 0.03]}
-    xr.testing.assert_identical(sweep(model, vary),
-                                sweep(model, vary, executor="threads", workers=2))  # fmt: skip
+    xr.testing.assert_identical(sweep(model, vary, executor="serial"),
+                                sweep(model, vary, executor=executor, workers=2))  # fmt: skip
     one_case = {"speed": SPEEDS}  # one case: its speeds in chunks on the threads
-    xr.testing.assert_identical(sweep(model, one_case),
-                                sweep(model, one_case, executor="threads", workers=2))  # fmt: skip
+    xr.testing.assert_identical(sweep(model, one_case, executor="serial"),
+                                sweep(model, one_case, executor=executor, workers=2))  # fmt: skip
 
 
 @pytest.mark.parametrize("count", [1, 2, 5, 7, 50])

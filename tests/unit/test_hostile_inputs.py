@@ -214,9 +214,12 @@ CASES |= {
                      **{"solver.after_exit": 1e10, "solver.time_step": None}),
         "solver.after_exit",
     ),  # fmt: skip
+    # a load off the track axis: every track mode (on the axis only the symmetric half is
+    # solved, which fits the eigen-solution's memory limit; the run-size guard refuses that
+    # run after the reduction, ~12 s)
     "track over 830 m": (
-        {"train": [{"type": "moving_force", "load": 80e3}], "speed": 83.0, "track": TRACK,
-         "solver": {"duration": 10.0}},
+        {"train": [{"type": "moving_force", "load": 80e3, "lateral": 0.75}], "speed": 83.0,
+         "track": TRACK, "solver": {"duration": 10.0}},
         "solver.duration",
     ),  # fmt: skip
 }

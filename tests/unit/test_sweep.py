@@ -68,7 +68,7 @@ def test_process_pool_gives_the_serial_result():
     model = scenario([{"type": "quarter_car", "body_mass": 5000.0, "wheel_mass": 800.0,
                        "stiffness": 1e6}], 30.0, bridge=BRIDGE,
                      solver={"after_exit": 0.0, "time_step": 1e-3})  # fmt: skip
-    serial = sweep(model, {"speed": [20.0, 35.0]})
+    serial = sweep(model, {"speed": [20.0, 35.0]}, executor="serial")
     pooled = sweep(model, {"speed": [20.0, 35.0]}, executor="process", workers=2)
     xr.testing.assert_allclose(serial, pooled, rtol=1e-12)
 

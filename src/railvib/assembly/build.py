@@ -131,13 +131,17 @@ def _rail_index(lateral: float) -> int:
 
 
 def _track_structure(scenario: Scenario, deck: ModalBridge | None, interval, speed: float,
-                     last_wheel: float) -> TrackStructure:  # fmt: skip
-    """The scenario's track over every wheel position of the run (10 m margin)."""
+                     last_wheel: float, wheel_lateral: np.ndarray) -> TrackStructure:  # fmt: skip
+    """The scenario's track over every wheel position of the run (10 m margin), without the
+    modes antisymmetric about the track axis when every wheel is on the axis (lateral
+    position 0 in ``wheel_lateral``: it reads the mean of the rails, so it cannot excite them;
+    docs/theory/track.md, "Reduction to modes")."""
     start, end = interval
     length = deck.length if deck is not None else 0.0
     x_start = min(0.0, speed * start - last_wheel)
     x_end = max(length, speed * end)
-    return track_structure(scenario.track, deck, x_start - 10.0, x_end + 10.0)
+    return track_structure(scenario.track, deck, x_start - 10.0, x_end + 10.0,
+                           axis_loads=bool(np.all(wheel_lateral == 0.0)))  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -287,7 +291,8 @@ def system_at_speed(
     if structure is None:
         structure = (
             deck if scenario.track is None
-            else _track_structure(scenario, deck, interval, scenario.speed, last_wheel)
+            else _track_structure(scenario, deck, interval, scenario.speed, last_wheel,
+                                  parts.tables["wheel_lateral"])
         )  # fmt: skip
         structure = ModalBridge.rigid_ground() if structure is None else structure
     bridge = structure.bridge if isinstance(structure, TrackStructure) else structure

@@ -5,9 +5,10 @@ A :class:`~railvib.track.TrackStructure` is a function of its
 key is the SHA-256 of what the layout holds, taken *before* anything is assembled: the rail,
 support and foundation models (their validated JSON), the rail lines and spacing, the mesh
 nodes and hinges, every seat (rail, position, on the deck or not, which support), the end
-conditions, the cut-off frequency, and of the deck its length, ω, ζ and its shapes at exactly
-the points the track rests on (``deck_samples``: a deck's shapes are functions, so they enter
-by the values the assembly reads), plus :data:`FORMAT` and the railvib version. The same
+conditions, the cut-off frequency, whether every load is on the track axis (``axis_loads``),
+and of the deck its length, ω, ζ and its shapes at exactly the points the track rests on
+(``deck_samples``: a deck's shapes are functions, so they enter by the values the assembly
+reads), plus :data:`FORMAT` and the railvib version. The same
 description (any scenario, any sweep, any run) hits the same file; a changed field cannot hit a
 stale one. A hit skips the assembly and the eigen-solve: the file holds the sparse M, C, K, the
 output maps and the sign-fixed modes, so the structure read back equals the one computed.
@@ -74,7 +75,8 @@ def structure_key(layout: TrackLayout, samples) -> str:
     add(layout.rail.model_dump_json(),
         "" if layout.foundation is None else layout.foundation.model_dump_json())  # fmt: skip
     mesh = layout.mesh
-    add(np.array([layout.lines, layout.pinned_ends, len(mesh.hinges)], dtype=np.int64),
+    add(np.array([layout.lines, layout.pinned_ends, len(mesh.hinges), layout.axis_loads],
+                 dtype=np.int64),
         np.array([layout.rail_spacing, layout.cutoff_frequency], dtype=np.float64),
         mesh.nodes.astype(np.float64), np.array(mesh.hinges, dtype=np.int64))  # fmt: skip
     seats = layout.seats

@@ -239,7 +239,8 @@ def _reduced(physical: PhysicalModel) -> tuple[np.ndarray, np.ndarray, np.ndarra
     k, m = physical.stiffness, physical.mass
     n = k.shape[0]
     limit = (2 * np.pi * layout.cutoff_frequency) ** 2
-    count = mode_count(k, m, limit)
+    mirror = track_mirror(physical)
+    count = mode_count(k, m, limit, mirror=mirror, antisymmetric=not layout.axis_loads)
     memory = TRACK_EIGEN_ARRAYS * n * count * 8.0
     if memory > MAX_TRACK_EIGEN_MEMORY:
         mesh = layout.mesh
@@ -256,7 +257,7 @@ def _reduced(physical: PhysicalModel) -> tuple[np.ndarray, np.ndarray, np.ndarra
         raise ModelError(
             f"no track mode below cutoff_frequency = {layout.cutoff_frequency:.6g} Hz; raise it"
         )
-    values, vectors = modes_below(k, m, limit, mirror=track_mirror(physical))
+    values, vectors = modes_below(k, m, limit, mirror=mirror, antisymmetric=not layout.axis_loads)
     if values[0] <= 1e-9 * limit:
         raise ModelError("the track has a rigid-body motion (an unsupported rail or sleeper)")
     omega = np.sqrt(values)
@@ -301,12 +302,14 @@ def physical_track_model(
 
 
 def track_structure(
-    track, bridge=None, x_start: float = 0.0, x_end: float | None = None
+    track, bridge=None, x_start: float = 0.0, x_end: float | None = None, *,
+    axis_loads: bool = False,
 ) -> TrackStructure:
     """The modal :class:`~railvib.track.TrackStructure` of :func:`physical_track_model` (modes
     up to the track's ``cutoff_frequency``); its ``bridge`` has the deck's length (the track's
-    without one)."""
-    layout = track.layout(bridge, x_start, x_end)
+    without one). ``axis_loads``: every load of the run is on the track axis, so the modes
+    antisymmetric about it are left out (they are never excited: docs/theory/track.md)."""
+    layout = track.layout(bridge, x_start, x_end, axis_loads=axis_loads)
     deck, mesh = layout.deck, layout.mesh
     return _structure(layout, deck.length if deck is not None else mesh.end - mesh.start)
 

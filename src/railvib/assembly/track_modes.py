@@ -211,24 +211,33 @@ def _component_modes(stiffness, mass, limit: float, dense_dofs: int):
     return np.concatenate(values), factor.back_substitute(np.concatenate(vectors, axis=1))
 
 
-def mode_count(stiffness, mass, limit: float) -> int:
-    """The number of eigenvalues λ ≤ ``limit`` (one LDLᵀ factorisation, Sylvester's law)."""
-    k, m = sp.csc_matrix(stiffness), sp.csc_matrix(mass)
-    return _shift(k, m, limit, limit).below
+def mode_count(stiffness, mass, limit: float, mirror: Mirror | None = None,
+               antisymmetric: bool = True) -> int:  # fmt: skip
+    """The number of eigenvalues λ ≤ ``limit`` (one LDLᵀ factorisation, Sylvester's law) of
+    the pencil, or of the subspaces :func:`modes_below` solves with ``mirror`` and
+    ``antisymmetric``."""
+    halves = _halves(sp.csr_matrix(stiffness), sp.csr_matrix(mass), mirror, antisymmetric)
+    return sum(_shift(k.tocsc(), m.tocsc(), limit, limit).below for _, k, m in halves)
 
 
-def _pieces(stiffness: sp.csr_matrix, mass: sp.csr_matrix, mirror: Mirror | None):
-    """Independent sub-pencils (basis B, Bᵀ K B, Bᵀ M B) with orthonormal, disjoint columns B
-    spanning all DOFs: the mirror's symmetric and antisymmetric subspaces (where it leaves K
-    and M unchanged), each split into connected components (steps 1 of the module
-    docstring)."""
+def _halves(stiffness: sp.csr_matrix, mass: sp.csr_matrix, mirror: Mirror | None,
+            antisymmetric: bool):  # fmt: skip
+    """(B, Bᵀ K B, Bᵀ M B) of the mirror's symmetric and (with ``antisymmetric``)
+    antisymmetric subspaces where it leaves K and M unchanged, else of all DOFs (B = I)."""
     n = stiffness.shape[0]
-    halves = [sp.identity(n, format="csc")]
+    bases = [sp.identity(n, format="csc")]
     if mirror is not None and mirror.leaves_unchanged(stiffness) and mirror.leaves_unchanged(mass):
-        halves = [q for q in mirror.bases() if q.shape[1]]
-    for basis in halves:
-        k = (basis.T @ stiffness @ basis).tocsr()
-        m = (basis.T @ mass @ basis).tocsr()
+        bases = [q for q in mirror.bases()[: 2 if antisymmetric else 1] if q.shape[1]]
+    for basis in bases:
+        yield basis, (basis.T @ stiffness @ basis).tocsr(), (basis.T @ mass @ basis).tocsr()
+
+
+def _pieces(stiffness: sp.csr_matrix, mass: sp.csr_matrix, mirror: Mirror | None,
+            antisymmetric: bool = True):  # fmt: skip
+    """Independent sub-pencils (basis B, Bᵀ K B, Bᵀ M B) with orthonormal, disjoint columns B:
+    the subspaces of :func:`_halves`, each split into connected components (step 1 of the
+    module docstring)."""
+    for basis, k, m in _halves(stiffness, mass, mirror, antisymmetric):
         n_parts, label = connected_components(abs(k) + abs(m), directed=False)
         for part in range(n_parts):
             dofs = np.flatnonzero(label == part)
@@ -249,16 +258,18 @@ def _fingerprint(k: sp.csr_matrix, m: sp.csr_matrix) -> bytes:
 
 
 def modes_below(stiffness, mass, limit: float, dense_dofs: int = DENSE_DOFS,
-                mirror: Mirror | None = None):  # fmt: skip
+                mirror: Mirror | None = None, antisymmetric: bool = True):  # fmt: skip
     """Every eigenpair (λ, φ), λ ≤ ``limit``, of ``K φ = λ M φ`` (sparse, M positive definite):
     λ ascending, ``φᵀMφ = 1``, each φ with its largest-magnitude entry positive (module
     docstring; pieces of at most ``dense_dofs`` DOFs by the dense solver; ``mirror``: a
-    symmetry of the pencil to split it by, used only where it holds)."""
+    symmetry of the pencil to split it by, used only where it holds). ``antisymmetric=False``
+    leaves out the pairs of the mirror's antisymmetric subspace (where the mirror holds): the
+    modes that loads on the mirror plane cannot excite."""
     stiffness, mass = sp.csr_matrix(stiffness), sp.csr_matrix(mass)
     solved: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
     values, vectors = [], []
     with threadpool_limits(limits=BLAS_THREADS, user_api="blas"):
-        for basis, k, m in _pieces(stiffness, mass, mirror):
+        for basis, k, m in _pieces(stiffness, mass, mirror, antisymmetric):
             key = _fingerprint(k, m)
             if key not in solved:
                 solved[key] = _component_modes(k, m, limit, dense_dofs)

@@ -24,15 +24,17 @@ from ..errors import ModelError
 T = TypeVar("T")
 R = TypeVar("R")
 ExecutorName = Literal["serial", "threads", "process"]
+SweepExecutor = Literal["auto", "serial", "threads", "process"]
 StudyExecutor = Literal["serial", "process", "dask"]
 EXECUTORS = ("serial", "process", "dask")
 
 
 def check_executor(executor: str) -> None:
-    """ModelError unless ``executor`` is one :func:`map_cases` knows."""
-    if executor not in ("serial", "threads", "process"):
-        raise ModelError(f"executor = {executor!r} is not known; use 'serial', 'threads' or "
-                         "'process'")  # fmt: skip
+    """ModelError unless ``executor`` is one a sweep knows (:func:`map_cases`'s, or ``auto``:
+    :func:`railvib.studies.sweep`)."""
+    if executor not in ("auto", "serial", "threads", "process"):
+        raise ModelError(f"executor = {executor!r} is not known; use 'auto', 'serial', "
+                         "'threads' or 'process'")  # fmt: skip
 
 
 def map_cases(

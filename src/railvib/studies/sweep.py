@@ -31,7 +31,7 @@ from ..scenario import Scenario
 from ..simulate import simulate
 from .batched import batch_obstacle, batched_speed_summary
 from .coupled_batch import coupled_batch_obstacle, coupled_speed_summary
-from .executors import ExecutorName, check_executor, map_cases
+from .executors import SweepExecutor, check_executor, map_cases
 from .fields import speeds_in_si, with_field, with_speed, with_train
 
 
@@ -185,9 +185,11 @@ def batch_path(model: Scenario) -> tuple[str | None, str | None]:
 def run_case(
     scenario: Scenario, case: Case, *, speeds: Sequence,
     cutoff_frequency: float | str | None = None,
-    executor: ExecutorName = "serial", workers: int | None = None, batch: bool = True,
+    executor: SweepExecutor = "auto", workers: int | None = None, batch: bool = True,
 ) -> xr.Dataset:  # fmt: skip
-    """Summary of one case over all speeds (dim ``speed``, m/s)."""
+    """Summary of one case over all speeds (dim ``speed``, m/s): batched speeds on ``workers``
+    threads with ``threads`` or ``auto``, speeds one at a time on ``executor``'s pool (serial
+    with ``auto``)."""
     model = case_scenario(scenario, case)
     cutoff_frequency = _cutoff(model, cutoff_frequency)
     si_speeds = speeds_in_si(speeds)
@@ -195,14 +197,15 @@ def run_case(
     if batch and obstacle is not None and len(si_speeds) > 1:
         warnings.warn(f"{case.label}: running the {len(si_speeds)} speeds one at a time, "
                       f"not batched: {obstacle}", RailvibWarning, stacklevel=2)  # fmt: skip
-    threads = (workers or os.cpu_count() or 1) if executor == "threads" else 1
+    threads = (workers or os.cpu_count() or 1) if executor in ("auto", "threads") else 1
     if path == "forces":
         summary = batched_speed_summary(model, si_speeds, cutoff_frequency, threads=threads)
     elif path == "coupled":
         summary = coupled_speed_summary(model, si_speeds, cutoff_frequency, threads=threads)
     else:
         jobs = [(model, v, cutoff_frequency) for v in si_speeds]
-        runs = list(map_cases(_one_speed, jobs, executor, workers))
+        runs = list(map_cases(_one_speed, jobs, "serial" if executor == "auto" else executor,
+                              workers))  # fmt: skip
         summary = xr.concat(runs, dim=xr.DataArray(si_speeds, dims="speed", name="speed"))
     summary = summary.assign_coords(speed=("speed", np.array(si_speeds), {"units": "m/s"}))
     summary.attrs["case"] = case.label
@@ -220,7 +223,7 @@ def sweep(
     *,
     trains: Sequence[str] | None = None,
     cutoff_frequency: float | str | None = None,
-    executor: ExecutorName = "serial",
+    executor: SweepExecutor = "auto",
     workers: int | None = None,
     batch: bool = True,
     on_case: Callable[[Case, xr.Dataset], None] | None = None,
@@ -235,11 +238,12 @@ def sweep(
     EN 1990 A2.4.4.2.1's max(30 Hz, 1.5 f1, f3) to each case's bridge (every case must keep
     three modes: :func:`check_en1990_cutoff` says which field to change). ``done``
     holds summaries of cases already computed (resuming); ``on_case`` is called as each case
-    finishes. ``executor="threads"`` advances the speeds of each case side by side on
-    ``workers`` threads (the batched kernels release the GIL; the results do not depend on the
-    number of threads); ``"process"`` runs the cases (or, for one case, its speeds) in
-    processes. The default is serial: on a 2-core machine shared with other jobs, threads
-    gained nothing (docs/performance.md).
+    finishes. ``executor``: ``"auto"`` (the default) advances the speeds of each batchable
+    case side by side on ``workers`` threads (default: the CPU count; the batched kernels
+    release the GIL) and runs everything else serially; ``"threads"`` also runs speeds that
+    cannot be batched, or the cases of a one-speed sweep, on threads; ``"process"`` runs the
+    cases (or, for one case, its speeds) in processes; ``"serial"`` uses one thread. The
+    results do not depend on the executor or the number of workers (docs/performance.md).
     """
     vary = dict(vary or {})
     check_executor(executor)
@@ -251,8 +255,8 @@ def sweep(
     todo = [case for case in grid if case.index not in results]
     # threads: over the speeds of each case (where the batched kernels release the GIL) when
     # there are several; processes: over the cases when there are several; else the other way
-    by_case = executor != "serial" and len(todo) > 1 and (executor == "process"
-                                                           or len(speeds) == 1)  # fmt: skip
+    by_case = executor in ("threads", "process") and len(todo) > 1 and (
+        executor == "process" or len(speeds) == 1)
     inner = "serial" if by_case else executor
     run = partial(run_case, scenario, speeds=speeds, cutoff_frequency=cutoff_frequency,
                   executor=inner, workers=workers, batch=batch)  # fmt: skip

@@ -54,6 +54,7 @@ class TrackLayout:
     deck: ModalBridge | None = None
     pinned_ends: bool = False
     cutoff_frequency: float = 1000.0
+    axis_loads: bool = False  # every load on the track axis: no antisymmetric modes (below)
 
     @property
     def factor(self) -> float:

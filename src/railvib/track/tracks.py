@@ -65,7 +65,8 @@ class _RailTrack(Model):
 
     def _layout(self, nodes: np.ndarray, deck: ModalBridge | None, fixed=(), **parts):
         """The layout on ``nodes``, with nodes added at the deck ends (hinged there if
-        ``joints`` says so); ``fixed`` nodes (sleepers) are not moved."""
+        ``joints`` says so); ``fixed`` nodes (sleepers) are not moved; ``parts``: the
+        :class:`TrackLayout` fields the track type sets (seats, foundation, axis_loads)."""
         hinges: list[int] = []
         if deck is not None:
             nodes, ends = with_nodes_at(nodes, [0.0, deck.length], fixed)
@@ -77,17 +78,21 @@ class _RailTrack(Model):
             **parts,
         )  # fmt: skip
 
-    def layout(self, bridge=None, x_start: float = 0.0, x_end: float | None = None) -> TrackLayout:
+    def layout(self, bridge=None, x_start: float = 0.0, x_end: float | None = None, *,
+               axis_loads: bool = False) -> TrackLayout:  # fmt: skip
         """What the assembly needs, in SI: the track from ``x_start`` to ``x_end`` (m) over
         ``bridge`` (a :class:`ModalBridge`, a bridge model, or None for plain ground), checked
-        to cover the deck."""
+        to cover the deck. ``axis_loads``: every load the run puts on the track acts on its
+        axis (the mean of the rails), so the modes antisymmetric about it need not be solved
+        (docs/theory/track.md, "Reduction to modes")."""
         deck = _deck(bridge)
         if x_end is None:
             raise ModelError("x_end (m) is required: where the track ends")
         self._extent(deck, float(x_start), float(x_end))
-        return self._laid_out(deck, float(x_start), float(x_end))
+        return self._laid_out(deck, float(x_start), float(x_end), axis_loads)
 
-    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float) -> TrackLayout:
+    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float,
+                  axis_loads: bool) -> TrackLayout:  # fmt: skip
         raise NotImplementedError
 
 
@@ -113,7 +118,8 @@ class RailsOnPads(_RailTrack):
         last = int(np.ceil((x_end - offset) / d - 1e-9))
         return offset + d * np.arange(first, last + 1)
 
-    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float) -> TrackLayout:
+    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float,
+                  axis_loads: bool) -> TrackLayout:  # fmt: skip
         sleepers = self.sleeper_positions(x_start, x_end)
         nodes = np.linspace(sleepers[0], sleepers[-1],
                             (sleepers.size - 1) * self.elements_per_bay + 1)  # fmt: skip
@@ -124,7 +130,7 @@ class RailsOnPads(_RailTrack):
                 on_bridge = bool(0.0 <= x <= length)
                 support = self.bridge_support if on_bridge and self.bridge_support else self.support
                 seats.append(Seat(line, float(x), on_bridge, support))
-        return self._layout(nodes, deck, sleepers, seats=tuple(seats))
+        return self._layout(nodes, deck, sleepers, seats=tuple(seats), axis_loads=axis_loads)
 
 
 class RailsOnWinklerFoundation(_RailTrack):
@@ -134,9 +140,10 @@ class RailsOnWinklerFoundation(_RailTrack):
     foundation: WinklerFoundation = Field(description="Winkler foundation under each rail")
     element_length: quantity("m", gt=0) = Field(0.25, description="rail element length")
 
-    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float) -> TrackLayout:
+    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float,
+                  axis_loads: bool) -> TrackLayout:  # fmt: skip
         nodes = uniform_nodes(x_start, x_end, self.element_length)
-        return self._layout(nodes, deck, foundation=self.foundation)
+        return self._layout(nodes, deck, foundation=self.foundation, axis_loads=axis_loads)
 
 
 Track = Annotated[RailsOnPads | RailsOnWinklerFoundation, Field(discriminator="type")]

@@ -48,6 +48,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from ._blas import one_blas_thread
 from .assembly import CoupledSystem
 from .assembly.system import FORCE
 from .errors import ModelError, NumericalError
@@ -421,6 +422,13 @@ def record(stream: StateStream, channels: list[str] | None = None, decimate: int
     The energy balance (attrs ``energy_scale``, ``energy_residual``), the contact-loss count
     (``contact_loss_steps``) and the longitudinal-drift warning use every step, whatever is
     recorded."""
+    with one_blas_thread():  # small products per block (railvib._blas)
+        return _recorded(stream, channels, decimate, path)
+
+
+def _recorded(stream: StateStream, channels: list[str] | None, decimate: int,
+              path: str | Path | None) -> xr.Dataset:  # fmt: skip
+    """:func:`record`'s work."""
     from .io.result_sinks import FileSink, MemorySink
 
     if int(decimate) != decimate or decimate < 1:

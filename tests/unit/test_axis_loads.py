@@ -30,8 +30,8 @@ from railvib.bridges import SimplySupportedBeam
 from railvib.track import RailPads, RailsOnPads, Sleepers, Support
 
 SUPPORT = Support(pads=RailPads(stiffness=120e6, damping=50e3),
-                  sleepers=Sleepers(mass=150.0, ballast_stiffness=100e6, ballast_damping=80e3, ballast_mass=300.0,
-                                    subgrade_stiffness=80e6))  # fmt: skip
+                  sleepers=Sleepers(mass=150.0, ballast_stiffness=100e6, ballast_damping=80e3,
+                                    ballast_mass=300.0, subgrade_stiffness=80e6))  # fmt: skip
 TRACK = RailsOnPads(support=SUPPORT, cutoff_frequency=400.0)
 DECK = SimplySupportedBeam(span=12.0, modes=4, bending_stiffness=8e9, mass_per_length=8e3)
 

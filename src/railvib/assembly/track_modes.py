@@ -37,8 +37,8 @@ import scipy.linalg
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import connected_components, reverse_cuthill_mckee
-from threadpoolctl import threadpool_limits
 
+from .._blas import one_blas_thread
 from ..errors import ModelError
 from .track_mirror import Mirror
 
@@ -55,10 +55,6 @@ it is split."""
 NARROWING = 12
 """Most halvings of a slice whose eigenvalues all lie in one half (an isolated deck mode in
 a wide gap) before it is solved."""
-BLAS_THREADS = 1
-"""BLAS threads while solving: the Lanczos steps make thousands of small BLAS calls, for which
-a second thread only waits (on a loaded 2-core machine 5–20× slower with two,
-``benchmarks/bench_track_reduction.py``)."""
 MAX_RESTARTS = 300
 """Implicit restarts of one Lanczos run before the attempt counts as failed."""
 
@@ -268,7 +264,8 @@ def modes_below(stiffness, mass, limit: float, dense_dofs: int = DENSE_DOFS,
     stiffness, mass = sp.csr_matrix(stiffness), sp.csr_matrix(mass)
     solved: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
     values, vectors = [], []
-    with threadpool_limits(limits=BLAS_THREADS, user_api="blas"):
+    with one_blas_thread():  # thousands of small BLAS calls in the Lanczos steps (5–20× slower
+        # with two threads on a loaded 2-core machine, benchmarks/bench_track_reduction.py)
         for basis, k, m in _pieces(stiffness, mass, mirror, antisymmetric):
             key = _fingerprint(k, m)
             if key not in solved:

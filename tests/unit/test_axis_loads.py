@@ -11,6 +11,9 @@ Checked:
 
 * the symmetric half alone gives, bit for bit, the symmetric modes of the whole solution, and
   ``mode_count`` counts them; every mode left out reads 0 on the axis;
+* the step loop reads such a structure's left rail with weight 1, the same bits as the mean of
+  the two equal rails: its shapes at the wheels equal the NumPy mean of the rails to 1e-13 of
+  each mode's peak (the order of the sums differs), and a wheel off the axis is refused on it;
 * a centred vehicle on a two-rail track gets the half by default; on the full set of modes
   the step loop's shapes of the modes left out are exactly 0 at the wheel, and the run equals
   the default one to 1e-9 of each channel's peak: the Hertz law's iterations stop at a 1e-9
@@ -108,3 +111,18 @@ def test_a_vehicle_off_the_axis_keeps_every_mode(lateral):
     k, m = model.stiffness, model.mass
     limit = (2 * np.pi * TRACK.cutoff_frequency) ** 2
     assert system.structure.n_modes == track_modes.mode_count(k, m, limit)
+
+
+def test_the_step_loop_reads_one_rail_of_an_axis_structure_and_refuses_wheels_off_it():
+    system = rv.assemble(scenario(0.0))
+    structure = system.structure
+    assert system.wheel_shapes.values.shape[0] == 1  # one line, weight 1
+    np.testing.assert_array_equal(system.wheel_shapes.wheel_weight, [[1.0]])
+    mesh = structure.layout.mesh
+    x = np.linspace(mesh.start, mesh.end, 2001)
+    for kernel, numpy_mean in zip(system.shapes_at_wheels(x[:, None]), structure.rail_shapes(x),
+                                  strict=True):  # fmt: skip
+        scale = np.abs(numpy_mean).max(axis=0)
+        assert np.all(np.abs(kernel[:, 0] - numpy_mean).max(axis=0) <= 1e-13 * scale)
+    with pytest.raises(rv.ModelError, match="axis_loads=False"):
+        rv.assemble(scenario(0.75), structure=structure).wheel_shapes  # noqa: B018

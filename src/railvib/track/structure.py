@@ -216,13 +216,41 @@ class TrackStructure:
             damping_ratios=self.damping_ratios,
             shapes=self.rail_shapes,
             values=lambda x, y=None: self.rail_shapes(x, y, derivatives=False),
-            nodal=NodalShapes(
+            nodal=self._axis_nodal() if self._rails_equal else NodalShapes(
                 extent=self.extent, nodes=mesh.nodes,
                 element_dofs=np.broadcast_to(mesh.element_dofs, (lines,) + mesh.element_dofs.shape),
                 values=self._rail_modes,
                 line_weights=lambda y: _line_weights(self.layout, y, np.size(y)),
             ),
         )  # fmt: skip
+
+    @cached_property
+    def _rails_equal(self) -> bool:
+        """Reduced for loads on the track axis with both rails' mode values equal bit for bit
+        (the mirror's symmetric half alone; without a mirror every mode is kept)."""
+        modes = self._rail_modes
+        return self.layout.axis_loads and modes.shape[0] == 2 and np.array_equal(*modes)
+
+    def _axis_nodal(self) -> NodalShapes:
+        """The step loop's shapes of a structure reduced for loads on the track axis
+        (``axis_loads``): its modes are symmetric, the two rails' nodal values equal bit for
+        bit, so the mean of the rails is the left rail's values with weight 1 (the same bits
+        as ½ left + ½ right: scaling by ½ and doubling are exact). A wheel off the axis would
+        need the modes left out, so it is refused."""
+        mesh = self.layout.mesh
+
+        def line_weights(y) -> np.ndarray:
+            off = np.flatnonzero(np.asarray(y, dtype=float) != 0.0)
+            if off.size:
+                raise ModelError(
+                    f"a wheel at lateral position {float(np.ravel(y)[off[0]]):.6g} m on a track "
+                    "structure reduced for loads on the track axis (axis_loads=True: without its "
+                    "antisymmetric modes); build it with track_structure(..., axis_loads=False)")
+            return np.ones((np.size(y), 1))
+
+        return NodalShapes(extent=self.extent, nodes=mesh.nodes,
+                           element_dofs=mesh.element_dofs[None], values=self._rail_modes[:1],
+                           line_weights=line_weights)  # fmt: skip
 
     def deck_shapes(self, x, y=None) -> np.ndarray:
         """Deck displacement per unit modal coordinate at stations ``x`` (``(len(x), n_modes)``),

@@ -153,12 +153,15 @@ def check_extent(scenario, interval: tuple[float, float], last_wheel: float) -> 
                 "raise solver.max_memory",
                 title="run too large",
             )
+    if scenario.track is not None and scenario.track.flexible_length is not None:
+        length = min(length, span + 2 * float(scenario.track.flexible_length))
     if scenario.track is not None and length > MAX_TRACK_LENGTH:
         why = _duration_text(solver, speed, span, last_wheel)
         raise ModelError(
             f"track: the track model would cover {format_value(length, 'm')} ({why}); at most "
-            f"{format_value(MAX_TRACK_LENGTH, 'm')} is supported. Shorten solver.after_exit, "
-            "solver.duration or solver.approach",
+            f"{format_value(MAX_TRACK_LENGTH, 'm')} is supported. Set track.flexible_length "
+            "(flexible track only that far before and after the deck), or shorten "
+            "solver.after_exit, solver.duration or solver.approach",
             title="run too large",
         )
 

@@ -22,6 +22,7 @@ from ..laws import LawInstance
 from ..limits import check_extent
 from ..scenario import Scenario
 from ..track import TrackStructure
+from ..units import format_value
 from ..vehicles.subsystem import (
     CurveLoad,
     ForceElement,
@@ -132,12 +133,28 @@ def _rail_index(lateral: float) -> int:
 
 def _track_structure(scenario: Scenario, deck: ModalBridge | None, interval, speed: float,
                      last_wheel: float) -> TrackStructure:  # fmt: skip
-    """The scenario's track over every wheel position of the run (10 m margin)."""
+    """The scenario's track over every wheel position of the run with a 10 m margin, from
+    min(0, v t₀ − last wheel) − 10 m to max(L, v t_end) + 10 m; with ``track.flexible_length``
+    ℓ only its part in the window [−ℓ, L + ℓ] (``track.modelled_extent``: wheels outside it
+    ride on rigid ground, their mode shapes zero off the structure's extent). Rail stations
+    must lie on the modelled track."""
     start, end = interval
+    track = scenario.track
     length = deck.length if deck is not None else 0.0
-    x_start = min(0.0, speed * start - last_wheel)
-    x_end = max(length, speed * end)
-    return track_structure(scenario.track, deck, x_start - 10.0, x_end + 10.0)
+    x_start = min(0.0, speed * start - last_wheel) - 10.0
+    x_end = max(length, speed * end) + 10.0
+    x_start, x_end = track.modelled_extent(length, x_start, x_end)
+    outside = [x for x in scenario.rail_stations() if not x_start <= x <= x_end]
+    if outside:
+        window = track.flexible_length is not None
+        raise ModelError(
+            f"output.rail_stations: {', '.join(format_value(x, 'm') for x in outside)} lie off "
+            f"the modelled track [{format_value(x_start, 'm')}, {format_value(x_end, 'm')}]; "
+            "give rail stations within it"
+            + (f" or a track.flexible_length longer than "
+               f"{format_value(track.flexible_length, 'm')}" if window else "")
+        )  # fmt: skip
+    return track_structure(track, deck, x_start, x_end)
 
 
 @dataclass(frozen=True)

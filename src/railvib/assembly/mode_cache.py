@@ -76,7 +76,8 @@ def structure_key(layout: TrackLayout, samples) -> str:
     mesh = layout.mesh
     add(np.array([layout.lines, layout.pinned_ends, len(mesh.hinges)], dtype=np.int64),
         np.array([layout.rail_spacing, layout.cutoff_frequency], dtype=np.float64),
-        mesh.nodes.astype(np.float64), np.array(mesh.hinges, dtype=np.int64))  # fmt: skip
+        mesh.nodes.astype(np.float64), np.array(mesh.hinges, dtype=np.int64),
+        np.array(layout.ramps, dtype=np.float64).ravel())  # fmt: skip
     seats = layout.seats
     for seat in seats:
         if id(seat.support) not in supports:

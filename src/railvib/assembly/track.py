@@ -147,6 +147,7 @@ def assemble_track_layout(layout: TrackLayout) -> PhysicalModel:
 
     if layout.foundation is not None:
         xg, wg = mesh.gauss_points()
+        wg = wg * layout.support_factor(xg)  # stiffer on a window's ramps
         gdofs, gn, _, _ = mesh.interpolation(xg)
         for line in range(layout.lines):
             deck_rows = {} if samples is None else dict(zip(
@@ -247,9 +248,11 @@ def _reduced(physical: PhysicalModel) -> tuple[np.ndarray, np.ndarray, np.ndarra
             f"track: the track model over x = [{mesh.start:.6g} m, {mesh.end:.6g} m] has {n} "
             f"DOFs and {count} modes below {layout.cutoff_frequency:.6g} Hz; its modes would "
             f"need ~{memory / 1e9:.3g} GB, more than {MAX_TRACK_EIGEN_MEMORY / 1e9:g} GB "
-            "(docs/conventions.md, 'Limits on inputs'). The track covers every wheel position "
-            "of the run: shorten solver.after_exit, solver.duration, solver.approach or the "
-            "train, or lower track.cutoff_frequency",
+            "(docs/conventions.md, 'Limits on inputs'). Without track.flexible_length the "
+            "track covers every wheel position of the run: set track.flexible_length (e.g. "
+            "50 m, with track.ends: pinned: flexible track only that far before and after the "
+            "deck, rigid ground beyond; docs/theory/track.md), shorten solver.after_exit, "
+            "solver.duration, solver.approach or the train, or lower track.cutoff_frequency",
             title="run too large",
         )
     if count == 0:

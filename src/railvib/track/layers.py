@@ -79,6 +79,22 @@ class Support(Model):
         None, description="sleeper share on ballast; none: pads on the foundation (direct fixing)"
     )
 
+    def stiffened(self, factor: float) -> Support:
+        """This support with every spring and dashpot multiplied by ``factor`` (the masses
+        kept): a window's ramp (:meth:`railvib.track.structure.TrackLayout.support_factor`)."""
+        if factor == 1.0:
+            return self
+
+        def scaled(model: Model, *names: str) -> Model:
+            return model.model_copy(update={n: factor * getattr(model, n) for n in names
+                                            if getattr(model, n) is not None})  # fmt: skip
+
+        sleepers = self.sleepers
+        if sleepers is not None:
+            sleepers = scaled(sleepers, "ballast_stiffness", "ballast_damping",
+                              "subgrade_stiffness", "subgrade_damping")  # fmt: skip
+        return Support(pads=scaled(self.pads, "stiffness", "damping"), sleepers=sleepers)
+
 
 class WinklerFoundation(Model):
     """Continuous elastic foundation under one rail (Winkler): a distributed spring–dashpot

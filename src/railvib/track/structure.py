@@ -29,6 +29,9 @@ if TYPE_CHECKING:
     import scipy.sparse as sp
 
 RAIL_NAMES = ("left", "right")
+RAMP_STIFFENING = 1e3
+"""Largest support stiffening on a window's ramp (:meth:`TrackLayout.support_factor`): the
+rail's static deflection there is 1e3^(−3/4) ≈ 0.6 % of its nominal value."""
 
 
 @dataclass(frozen=True)
@@ -54,6 +57,27 @@ class TrackLayout:
     deck: ModalBridge | None = None
     pinned_ends: bool = False
     cutoff_frequency: float = 1000.0
+    ramps: tuple[tuple[float, float], ...] = ()  # (window end, start of the nominal support)
+
+    def support_factor(self, x) -> np.ndarray:
+        """g(x) ≥ 1 multiplying every support spring and dashpot at ``x`` (m): 1 but on the
+        :attr:`ramps` at the window ends, where ``g = min(s^(−4/3), RAMP_STIFFENING)`` with
+        s = 3ξ² − 2ξ³ and ξ the fraction of the ramp from the window end, so the static rail
+        deflection ∝ g^(−3/4) (Winkler, locally) rises as s: smoothly (C¹) from ~0 at the
+        window end to its nominal value over the ramp (docs/theory/track.md)."""
+        return self.support_factor_on(self.ramps, x)
+
+    @staticmethod
+    def support_factor_on(ramps: tuple[tuple[float, float], ...], x) -> np.ndarray:
+        """:meth:`support_factor` of a layout with these ``ramps``."""
+        x = np.asarray(x, dtype=float)
+        factor = np.ones(x.shape)
+        for end, nominal in ramps:
+            xi = np.clip((x - end) / (nominal - end), 0.0, 1.0)
+            s = xi * xi * (3.0 - 2.0 * xi)
+            with np.errstate(divide="ignore"):
+                factor *= np.minimum(s ** (-4.0 / 3.0), RAMP_STIFFENING)
+        return factor
 
     @property
     def factor(self) -> float:

@@ -6,6 +6,10 @@ deck (at the rails' lateral positions) over ``0 ≤ x ≤ L``: a
 :class:`~railvib.track.structure.TrackLayout`. The assembly turns it into the modal
 :class:`~railvib.track.structure.TrackStructure`:
 ``railvib.assembly.track_structure(track, bridge, x_start, x_end)`` (docs/theory/track.md).
+A run models the track under every wheel position (:meth:`_RailTrack.modelled_extent`), or
+with ``flexible_length`` ℓ only over the window [−ℓ, L + ℓ] around the deck, with the rails
+pinned at its ends: wheels outside ride on rigid ground (docs/theory/track.md, "Flexible
+track window").
 """
 
 from __future__ import annotations
@@ -13,7 +17,7 @@ from __future__ import annotations
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from .._model import Model
 from ..bridges import ModalBridge
@@ -49,6 +53,62 @@ class _RailTrack(Model):
     cutoff_frequency: quantity("Hz", gt=0) = Field(
         1000.0, description="retain the track (and deck) modes up to this frequency"
     )
+    flexible_length: quantity("m", gt=0) | None = Field(
+        None,
+        description="model the flexible track only this far before the deck and after it "
+        "(around x = 0 without a deck): wheels beyond ride on rigid ground and enter over "
+        "pinned rail ends (ends: pinned) and a ramp of stiffer supports over the outer half; "
+        "at least 4π/β (β: the rail's decay wavenumber on the ground support). Default: the "
+        "track under every wheel position of the run",
+    )
+
+    @model_validator(mode="after")
+    def _window_valid(self) -> _RailTrack:
+        if self.flexible_length is None:
+            return self
+        length = format_value(self.flexible_length, "m")
+        problems = []
+        if self.ends != "pinned":
+            problems.append(
+                f"flexible_length = {length} needs ends: pinned (got ends: {self.ends}): a "
+                "wheel entering the window onto a free rail end loads it with a step and "
+                "sinks ~4× the static deflection of a continuous rail (docs/theory/track.md)"
+            )
+        shortest = self.shortest_window()
+        if self.flexible_length < shortest:
+            problems.append(
+                f"flexible_length = {length} is shorter than 4π/β = "
+                f"{format_value(shortest, 'm')}: the inner half of the window, with the "
+                "nominal supports, must span one wavelength 2π/β of the rail's static "
+                "deflection on the ground support (β = (k/4EI)^¼) so the ramp does not stiffen "
+                f"the track on the deck; use at least {format_value(shortest, 'm')} (tens of "
+                "metres keep the wheels' entry transient off the deck)"
+            )
+        if problems:
+            raise ValueError("; ".join(problems))
+        return self
+
+    def foundation_modulus(self) -> float:
+        """k (N/m²): the ground support under one rail per unit length (static, in series)."""
+        raise NotImplementedError
+
+    def shortest_window(self) -> float:
+        """4π/β (m), β = (k/4EI)^¼ of one rail on :meth:`foundation_modulus` k: the shortest
+        ``flexible_length``, whose inner half (nominal supports; the outer half is the ramp,
+        :meth:`ramps`) spans 2π/β, over which the static deflection line
+        e^{−βx}(cos βx + sin βx) decays to e^{−2π} ≈ 0.2 % (Hetényi 1946, §2)."""
+        beta = (self.foundation_modulus() / (4 * self.rail.bending_stiffness)) ** 0.25
+        return 4 * np.pi / beta
+
+    def modelled_extent(self, deck_length: float, x_start: float,
+                        x_end: float) -> tuple[float, float]:  # fmt: skip
+        """The x range (m) the track is modelled over for wheels over [``x_start``,
+        ``x_end``]: all of it, or with ``flexible_length`` ℓ its part within the window
+        [−ℓ, L + ℓ] around the deck of length L (0 without a deck)."""
+        if self.flexible_length is None:
+            return x_start, x_end
+        ell = float(self.flexible_length)
+        return max(x_start, -ell), min(x_end, deck_length + ell)
 
     def _extent(self, deck: ModalBridge | None, x_start: float, x_end: float) -> None:
         problems = []
@@ -77,6 +137,22 @@ class _RailTrack(Model):
             **parts,
         )  # fmt: skip
 
+    def ramps(self, deck: ModalBridge | None, x_start: float,
+              x_end: float) -> tuple[tuple[float, float], ...]:  # fmt: skip
+        """The graded ends of a track from ``x_start`` to ``x_end`` (m): with
+        ``flexible_length`` ℓ, each end at or beyond the window [−ℓ, L + ℓ] gets a ramp of
+        length ℓ/2 inwards, (end, end ± ℓ/2) (:meth:`TrackLayout.support_factor`); none
+        otherwise."""
+        if self.flexible_length is None:
+            return ()
+        ell, length = float(self.flexible_length), 0.0 if deck is None else deck.length
+        out = []
+        if x_start <= -ell:
+            out.append((x_start, x_start + 0.5 * ell))
+        if x_end >= length + ell:
+            out.append((x_end, x_end - 0.5 * ell))
+        return tuple(out)
+
     def layout(self, bridge=None, x_start: float = 0.0, x_end: float | None = None) -> TrackLayout:
         """What the assembly needs, in SI: the track from ``x_start`` to ``x_end`` (m) over
         ``bridge`` (a :class:`ModalBridge`, a bridge model, or None for plain ground), checked
@@ -85,9 +161,11 @@ class _RailTrack(Model):
         if x_end is None:
             raise ModelError("x_end (m) is required: where the track ends")
         self._extent(deck, float(x_start), float(x_end))
-        return self._laid_out(deck, float(x_start), float(x_end))
+        ramps = self.ramps(deck, float(x_start), float(x_end))
+        return self._laid_out(deck, float(x_start), float(x_end), ramps)
 
-    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float) -> TrackLayout:
+    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float,
+                  ramps: tuple[tuple[float, float], ...]) -> TrackLayout:  # fmt: skip
         raise NotImplementedError
 
 
@@ -113,18 +191,32 @@ class RailsOnPads(_RailTrack):
         last = int(np.ceil((x_end - offset) / d - 1e-9))
         return offset + d * np.arange(first, last + 1)
 
-    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float) -> TrackLayout:
+    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float,
+                  ramps: tuple[tuple[float, float], ...]) -> TrackLayout:  # fmt: skip
         sleepers = self.sleeper_positions(x_start, x_end)
         nodes = np.linspace(sleepers[0], sleepers[-1],
                             (sleepers.size - 1) * self.elements_per_bay + 1)  # fmt: skip
         length = deck.length if deck is not None else -np.inf
+        factors = TrackLayout.support_factor_on(ramps, sleepers)
+        supports = [self.support.stiffened(float(g)) for g in factors]
         seats = []
         for line in range(self.rails):
-            for x in sleepers:
+            for x, ground in zip(sleepers, supports, strict=True):
                 on_bridge = bool(0.0 <= x <= length)
-                support = self.bridge_support if on_bridge and self.bridge_support else self.support
+                support = self.bridge_support if on_bridge and self.bridge_support else ground
                 seats.append(Seat(line, float(x), on_bridge, support))
-        return self._layout(nodes, deck, sleepers, seats=tuple(seats))
+        return self._layout(nodes, deck, sleepers, seats=tuple(seats), ramps=ramps)
+
+    def foundation_modulus(self) -> float:
+        """k = k_s/d: the ground ``support``'s pad, ballast and subgrade springs in series
+        (k_s) per sleeper spacing d."""
+        springs = [self.support.pads.stiffness]
+        sleepers = self.support.sleepers
+        if sleepers is not None:
+            springs.append(sleepers.ballast_stiffness)
+            if sleepers.subgrade_stiffness is not None:
+                springs.append(sleepers.subgrade_stiffness)
+        return 1.0 / sum(1.0 / float(k) for k in springs) / float(self.sleeper_spacing)
 
 
 class RailsOnWinklerFoundation(_RailTrack):
@@ -134,9 +226,14 @@ class RailsOnWinklerFoundation(_RailTrack):
     foundation: WinklerFoundation = Field(description="Winkler foundation under each rail")
     element_length: quantity("m", gt=0) = Field(0.25, description="rail element length")
 
-    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float) -> TrackLayout:
+    def _laid_out(self, deck: ModalBridge | None, x_start: float, x_end: float,
+                  ramps: tuple[tuple[float, float], ...]) -> TrackLayout:  # fmt: skip
         nodes = uniform_nodes(x_start, x_end, self.element_length)
-        return self._layout(nodes, deck, foundation=self.foundation)
+        return self._layout(nodes, deck, foundation=self.foundation, ramps=ramps)
+
+    def foundation_modulus(self) -> float:
+        """k: the foundation modulus."""
+        return float(self.foundation.stiffness)
 
 
 Track = Annotated[RailsOnPads | RailsOnWinklerFoundation, Field(discriminator="type")]

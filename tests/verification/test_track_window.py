@@ -1,0 +1,181 @@
+"""The flexible-track window (``track.flexible_length``, docs/theory/track.md §"Flexible track
+window"): the track modelled over [−ℓ, L + ℓ] around the deck, the rails pinned at its ends,
+wheels outside on rigid ground.
+
+Case: one pitch-plane car (Manchester benchmark vehicle, 4 wheels over ~20 m) at 60 m/s with
+Hertz contact over a 15 m simply supported deck (EI = 3e10 N m², 10 t/m, 1 % damping, 4 modes)
+on a lumped (``rails: 1``) three-layer ballasted track (120 MN/m pads, 150 kg sleepers on
+100 MN/m ballast, 300 kg ballast on 80 MN/m subgrade), track modes to 150 Hz, rails pinned;
+0.1 s after the exit. Its full coverage (every wheel position, 10 m margin) is [−42 m, 31 m].
+
+* Limit case: a window wider than the full coverage is clipped to it, so the structure and
+  the run are the default run's, bitwise (``np.array_equal``).
+* Convergence: with ℓ = 10, 20, 30 m the midspan displacement and acceleration peaks and the
+  contact forces while a wheel is on the deck approach the full-coverage run (the reference).
+  Measured relative differences (peak: |max_ℓ/max_ref − 1|; contact force: largest difference
+  on the deck over the largest static wheel load):
+
+  ====  ============  ============  ===========
+  ℓ     displacement  acceleration  force, deck
+  ====  ============  ============  ===========
+  10 m  1.0e-3        0.55          8.0e-2
+  20 m  4.4e-4        6.3e-3        4.3e-2
+  30 m  1.4e-6        1.8e-2        2.0e-3
+  ====  ============  ============  ===========
+
+  The tolerances at 30 m (1e-5, 0.05, 1e-2) are ~5× the measured values; each quantity's
+  error at 30 m must also be below a tenth of its error at 10 m. (Acceleration is the slowest:
+  the wheels' entry transient, a P2-type force oscillation, decays over ~20 m.)
+* The entry transient itself: a wheel entering the pinned end unloads by 24–27 % of its static
+  load at 60 m/s (measured; a free end gives +110 %, which is why the ends must be pinned),
+  and the transient is local: it is over before the wheel has run 2π/β ≈ 5 m.
+* The energy balance closes (Hertz: Newton iterations, 1e-8 of the energy scale; measured
+  2e-11 to 5e-11 with the window, 4e-12 without).
+* Bad values are refused with the field, the value with its unit and what is valid.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import railvib as rv
+from railvib.errors import ModelError
+from railvib.track import RailsOnWinklerFoundation
+
+SPAN, APPROACH = 15.0, 60.0
+SUPPORT = {"pads": {"stiffness": 120e6, "damping": 50e3},
+           "sleepers": {"mass": 150.0, "ballast_stiffness": 100e6, "ballast_damping": 80e3,
+                        "ballast_mass": 300.0, "subgrade_stiffness": 80e6}}  # fmt: skip
+
+
+def track(**changes) -> dict:
+    return {"type": "rails_on_pads", "rails": 1, "support": SUPPORT, "ends": "pinned",
+            "cutoff_frequency": "150 Hz"} | changes  # fmt: skip
+
+
+def scenario(approach: float = 2.0, output: dict | None = None,
+             **track_changes) -> rv.Scenario:  # fmt: skip
+    return rv.Scenario(
+        bridge={"type": "simply_supported_beam", "span": SPAN, "bending_stiffness": 3.0e10,
+                "mass_per_length": 1.0e4, "damping_ratio": 0.01, "modes": 4},
+        train=[{"type": "pitch_plane_car"}], speed=60.0,
+        contact={"type": "hertz", "wheel_radius": 0.46}, track=track(**track_changes),
+        solver={"approach": approach, "after_exit": 0.1}, output=output or {},
+    )  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return rv.simulate(scenario())
+
+
+@pytest.fixture(scope="module")
+def long_approach():
+    """The full-coverage run from 60 m before the deck (track over [−92.1 m, 53.1 m])."""
+    return rv.simulate(scenario(APPROACH))
+
+
+def _midspan(ds, name: str) -> np.ndarray:
+    return ds[name].values[:, list(ds.station_name.values).index("span 1 midspan")]
+
+
+def _differences(ds, ref) -> dict[str, float]:
+    on_deck = (ref.wheel_position.values >= 0.0) & (ref.wheel_position.values <= SPAN)
+    static = np.abs(ref.contact_force.values[0]).max()
+    out = {name: abs(np.abs(_midspan(ds, name)).max() / np.abs(_midspan(ref, name)).max() - 1)
+           for name in ("bridge_displacement", "bridge_acceleration")}  # fmt: skip
+    force = np.abs(ds.contact_force.values - ref.contact_force.values)[on_deck].max()
+    return out | {"contact_force": force / static}
+
+
+def test_a_window_over_every_wheel_position_is_the_default_run(reference):
+    wide = rv.simulate(scenario(flexible_length="1 km"))
+    assert wide.attrs["n_modes"] == reference.attrs["n_modes"]
+    for name in ("bridge_displacement", "bridge_acceleration", "contact_force",
+                 "rail_displacement", "vehicle_displacement"):  # fmt: skip
+        assert np.array_equal(wide[name].values, reference[name].values), name
+
+
+def test_the_modelled_track_is_the_window():
+    system = rv.assemble(scenario(flexible_length="12 m"))
+    first, last = system.structure.extent
+    # sleepers at (i + ½) 0.6 m: the first at or before −12 m, the last at or after 27 m
+    assert first == pytest.approx(-12.3) and last == pytest.approx(27.3)
+    shapes = system.bridge.displacement_shapes(np.array([first - 0.5, first, last, last + 0.5]))
+    assert not shapes[[0, 3]].any()  # rigid ground beyond the window
+    assert np.abs(shapes[[1, 2]]).max() < 1e-12 * np.abs(system.bridge.displacement_shapes(
+        np.array([0.5 * SPAN]))).max()  # the pinned rail ends  # fmt: skip
+
+
+def test_deck_response_converges_as_the_window_grows(long_approach):
+    errors = {ell: _differences(rv.simulate(scenario(APPROACH, flexible_length=ell)),
+                                long_approach)
+              for ell in (10.5, 20.0, 40.0, 60.0)}  # fmt: skip
+    for name, tol in {"bridge_acceleration": 1e-2, "contact_force": 2e-3}.items():
+        assert errors[60.0][name] < tol, (name, errors)
+        assert errors[60.0][name] < 0.2 * errors[10.5][name], (name, errors)
+    assert errors[60.0]["bridge_displacement"] < 3e-4, errors
+    assert max(e["bridge_displacement"] for e in errors.values()) < 2e-3, errors
+    force = [errors[ell]["contact_force"] for ell in sorted(errors)]
+    assert force == sorted(force, reverse=True), errors  # monotone
+
+
+def test_a_wheel_entering_the_window_sees_no_more_than_the_track_itself(long_approach):
+    ell = 20.0
+    ds = rv.simulate(scenario(APPROACH, flexible_length=ell))
+    x = ds.wheel_position.values
+    assert x[0].max() < -ell  # every wheel starts on rigid ground
+    ramp = (x >= -ell - 1.0) & (x < -0.5 * ell)
+    change = np.abs(ds.contact_force.values / ds.contact_force.values[0] - 1)[ramp].max()
+    own = np.abs(long_approach.contact_force.values / long_approach.contact_force.values[0]
+                 - 1)[ramp].max()  # fmt: skip
+    assert change < 0.04 and change < 3 * own, (change, own)
+
+
+def test_the_energy_balance_closes_with_the_window():
+    ds = rv.simulate(scenario(flexible_length="20 m"))
+    assert 0.0 <= abs(ds.attrs["energy_residual"]) < 1e-8
+
+
+def test_shortest_window_is_four_pi_over_beta():
+    """Hetényi (1946): β = (k/4EI)^¼ with k the pad, ballast and subgrade springs in series per
+    sleeper spacing, by hand: 1/(1/120 + 1/100 + 1/80) MN/m / 0.6 m = 54.05 MN/m², EI =
+    6.38e6 N m² → β = 1.2064 1/m, 4π/β = 10.417 m (the inner, nominal half of the window spans
+    2π/β)."""
+    model = scenario().track
+    k = 1 / (1 / 120e6 + 1 / 100e6 + 1 / 80e6) / 0.6
+    assert model.shortest_window() == pytest.approx(4 * np.pi / (k / (4 * 6.38e6)) ** 0.25,
+                                                    rel=1e-12)  # fmt: skip
+    assert model.shortest_window() == pytest.approx(10.417, abs=1e-3)
+    winkler = RailsOnWinklerFoundation(foundation={"stiffness": 1e8}, ends="pinned",
+                                       flexible_length=20.0)  # fmt: skip
+    assert winkler.shortest_window() == pytest.approx(4 * np.pi / (1e8 / 2.552e7) ** 0.25,
+                                                      rel=1e-12)  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("changes", "expected"),
+    [
+        ({"flexible_length": -5.0}, ["track.flexible_length", "must be > 0 m"]),
+        ({"flexible_length": "0 m"}, ["track.flexible_length", "must be > 0 m"]),
+        ({"flexible_length": "3 m"}, ["flexible_length = 3 m", "4π/β = 10.4", "at least"]),
+        ({"flexible_length": "20 m", "ends": "free"},
+         ["flexible_length = 20 m", "ends: pinned", "got ends: free"]),
+        ({"flexible_length": "20 kg"}, ["flexible_length"]),
+    ],
+)
+def test_bad_windows_are_refused(changes, expected):
+    with pytest.raises(ModelError) as caught:
+        scenario(**changes)
+    text = str(caught.value)
+    assert "track" in text
+    for part in expected:
+        assert part in text, (part, text)
+
+
+def test_rail_stations_off_the_window_are_refused():
+    model = scenario(flexible_length="12 m", output={"rail_stations": [-30.0, 5.0]})
+    with pytest.raises(ModelError, match=r"output.rail_stations: -30 m lie off the modelled "
+                                         r"track \[-12 m, 27 m\].*longer than 12 m"):
+        rv.assemble(model)

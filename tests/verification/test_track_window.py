@@ -1,37 +1,43 @@
-"""The flexible-track window (``track.flexible_length``, docs/theory/track.md §"Flexible track
-window"): the track modelled over [−ℓ, L + ℓ] around the deck, the rails pinned at its ends,
-wheels outside on rigid ground.
+"""The flexible-track window (``track.flexible_length`` ℓ, docs/theory/track.md §"Flexible
+track window"): the track modelled over [−ℓ, L + ℓ] around the deck, the rails pinned at its
+ends and the supports stiffened on a ramp over its outer half, wheels outside on rigid ground.
 
-Case: one pitch-plane car (Manchester benchmark vehicle, 4 wheels over ~20 m) at 60 m/s with
+Case: one pitch-plane car (Manchester benchmark vehicle, 4 wheels, the last 21.56 m behind the first) at 60 m/s with
 Hertz contact over a 15 m simply supported deck (EI = 3e10 N m², 10 t/m, 1 % damping, 4 modes)
 on a lumped (``rails: 1``) three-layer ballasted track (120 MN/m pads, 150 kg sleepers on
 100 MN/m ballast, 300 kg ballast on 80 MN/m subgrade), track modes to 150 Hz, rails pinned;
-0.1 s after the exit. Its full coverage (every wheel position, 10 m margin) is [−42 m, 31 m].
+0.1 s after the exit. The reference is the default run, whose track covers every wheel position
+with a 10 m margin: [−33.9 m, 53.1 m] with a 2 m approach, [−92.1 m, 53.1 m] with 60 m.
 
-* Limit case: a window wider than the full coverage is clipped to it, so the structure and
-  the run are the default run's, bitwise (``np.array_equal``).
-* Convergence: with ℓ = 10, 20, 30 m the midspan displacement and acceleration peaks and the
-  contact forces while a wheel is on the deck approach the full-coverage run (the reference).
-  Measured relative differences (peak: |max_ℓ/max_ref − 1|; contact force: largest difference
-  on the deck over the largest static wheel load):
+* Limit case: a window wider than the full coverage is clipped to it (no ramp), so the
+  structure and the run are the default run's, bitwise (``np.array_equal``).
+* Convergence (60 m approach: every wheel starts on rigid ground and enters the window): with
+  ℓ = 10.5, 20, 40, 60 m, the midspan displacement and acceleration peaks (|max_ℓ/max_ref − 1|)
+  and the contact forces while a wheel is on the deck (largest difference over the largest
+  static wheel load) against the reference. Measured:
 
-  ====  ============  ============  ===========
-  ℓ     displacement  acceleration  force, deck
-  ====  ============  ============  ===========
-  10 m  1.0e-3        0.55          8.0e-2
-  20 m  4.4e-4        6.3e-3        4.3e-2
-  30 m  1.4e-6        1.8e-2        2.0e-3
-  ====  ============  ============  ===========
+  ======  ============  ============  ===========
+  ℓ       displacement  acceleration  force, deck
+  ======  ============  ============  ===========
+  10.5 m  7.9e-5        4.5e-2        6.5e-3
+  20 m    8.6e-4        2.9e-2        3.3e-3
+  40 m    1.2e-4        4.7e-3        9.5e-4
+  60 m    6.4e-5        2.8e-3        6.2e-4
+  ======  ============  ============  ===========
 
-  The tolerances at 30 m (1e-5, 0.05, 1e-2) are ~5× the measured values; each quantity's
-  error at 30 m must also be below a tenth of its error at 10 m. (Acceleration is the slowest:
-  the wheels' entry transient, a P2-type force oscillation, decays over ~20 m.)
-* The entry transient itself: a wheel entering the pinned end unloads by 24–27 % of its static
-  load at 60 m/s (measured; a free end gives +110 %, which is why the ends must be pinned),
-  and the transient is local: it is over before the wheel has run 2π/β ≈ 5 m.
+  Tolerances at 60 m: acceleration 1e-2, force 2e-3 (~3.5× measured), and each below a fifth
+  of its value at 10.5 m; the force error decreasing with ℓ; the displacement peak, within
+  1e-3 at every ℓ (the static deflection is local: it does not converge monotonically), below
+  2e-3 at every ℓ and 3e-4 at 60 m.
+* The entry transient: a wheel entering over the ramp changes its contact force by at most
+  1.8 % of its static load (measured), less than the track's own dynamic variation at the same
+  places in the reference (2.5 %: sleeper passing, the start); bound: 4 % and 3× the
+  reference's. (Pinned ends without the ramp: −27 % within 0.3 m of the end and ~10 % for
+  10 m after; free ends: +110 %: measured while designing, docs/theory/track.md.)
 * The energy balance closes (Hertz: Newton iterations, 1e-8 of the energy scale; measured
-  2e-11 to 5e-11 with the window, 4e-12 without).
-* Bad values are refused with the field, the value with its unit and what is valid.
+  3.6e-12 with the window, 3.9e-12 without).
+* The shortest window 4π/β by hand; bad values are refused with the field, the value with its
+  unit and what is valid; rail stations off the window are refused.
 """
 
 from __future__ import annotations

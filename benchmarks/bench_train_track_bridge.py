@@ -7,8 +7,18 @@ Cases (issue 17):
   60 m/s over a 25 m simply supported span on a two-rail ballasted track (60E1 on 120 MN/m
   pads, 150 kg half-sleepers on ballast and subgrade), Hertz contact, track modes up to
   300 Hz. Targets: < 10 s and < 1.5 GiB peak resident memory.
-* ``400 m train``: sixteen such cars (400 m) crossing a 100 m span on the same track.
-  Target: < 2 GiB peak resident memory.
+* ``400 m train``: sixteen such cars (400 m) crossing a 100 m span on the same track, modelled
+  over a window of ``track.flexible_length: 50 m`` before and after the deck (rails pinned at
+  its ends; wheels beyond on rigid ground; docs/theory/track.md, "Flexible track window"); the
+  results stream into the netCDF file (``record(raw, path=...)``, as the CLI does: 50 000+
+  steps of ~1000 modal channels do not fit in memory). Target: < 2 GiB peak resident memory.
+  Why 50 m: on the ``4 cars`` case (rails pinned in both) the window against the full track
+  gives, for ℓ = 20, 35, 50 m, midspan displacement peaks within 5.0e-4, 3.7e-4, 2.0e-4,
+  acceleration peaks within 7.8e-3, 1.2e-3, 6.2e-4 and contact-force peaks on the deck within
+  1.0e-3, 2.6e-4, 1.8e-4 (force histories on the deck within 4.5e-3, 2.0e-3, 1.2e-3 of the
+  static wheel load): at 50 m the truncation is below the 1e-3 the other modelling choices
+  (300 Hz cut-off, modal damping) allow, and the car (21.6 m of wheels) is off the 25 m ramp
+  whenever a wheel is on the deck.
 
 Every run is a fresh Python process (``python bench_train_track_bridge.py --worker ...`` with
 ``PYTHONPATH=<tree>/src``) with the track-mode cache off (a cold reduction) and its address
@@ -55,27 +65,33 @@ contact: {type: hertz, wheel_radius: 0.46 m}
 """
 
 
-def scenario_text(cars: int, span: float, duration=None) -> str:
+def scenario_text(cars: int, span: float, duration=None, window=None) -> str:
     """The case's scenario (YAML): ``cars`` pitch-plane cars 25 m apart over ``span`` m, a 2 m
     approach and 0.6 s after the exit (~15 000 steps for 4 cars), the result-size guard
-    raised to 16 GB (the address-space limit bounds the run instead)."""
+    raised to 16 GB (the address-space limit bounds the run instead); with ``window`` (m) the
+    track's ``flexible_length`` (and pinned rail ends)."""
     train = "\n".join(f"  - {{type: pitch_plane_car, position: {25 * i} m}}" for i in range(cars))
     end = f"duration: {duration} s" if duration else "after_exit: 0.6 s"
     solver = f"{{approach: 2 m, {end}, max_memory: 16 GB}}"
+    window_fields = "" if window is None else f"  ends: pinned\n  flexible_length: {window} m\n"
+    track = TRACK.replace("  cutoff_frequency:", window_fields + "  cutoff_frequency:")
     return f"""name: train-track-bridge-{cars}-cars
 bridge: {{type: simply_supported_beam, span: {span} m, bending_stiffness: 3.0e10 N*m^2,
          mass_per_length: 10 t/m, damping_ratio: 0.01, modes: 6}}
 train:
 {train}
 speed: 60 m/s
-{TRACK}solver: {solver}
+{track}solver: {solver}
 """
 
 
 CASES = {
     "4-cars": dict(cars=4, span=25.0),
-    "400m-train": dict(cars=16, span=100.0),
+    "400m-train": dict(cars=16, span=100.0, window=50.0),
 }
+STREAMED = {"400m-train"}
+"""Cases whose results stream into the netCDF file as they are recorded (``record(raw,
+path=...)``: the time is in ``record``, ``write`` is 0)."""
 QUICK = dict(cars=1, span=25.0, duration=0.05)
 """The smoke case (and every worker's warm-up): one car, 0.05 s."""
 
@@ -103,8 +119,9 @@ def _time_blocks(stream) -> list[float]:
     return spent
 
 
-def timed_case(text: str, out: Path) -> dict:
-    """Run one scenario stage by stage; seconds per stage, sizes and the peak RSS."""
+def timed_case(text: str, out: Path, stream: bool = False) -> dict:
+    """Run one scenario stage by stage; seconds per stage, sizes and the peak RSS. With
+    ``stream`` ``record`` writes the file as it goes."""
     import railvib.assembly.build as build
     from railvib.assembly import assemble
     from railvib.io import scenario_from_text, write_results
@@ -133,11 +150,12 @@ def timed_case(text: str, out: Path) -> dict:
         times["integrate"] = time.perf_counter() - start
         stepping = _time_blocks(raw)
         start = time.perf_counter()
-        ds = record(raw)
+        ds = record(raw, path=out / "results.nc") if stream else record(raw)
         times["record"] = time.perf_counter() - start - stepping[0]
         times["integrate"] += stepping[0]
         start = time.perf_counter()
-        write_results(ds, out / "results.nc")
+        if not stream:
+            write_results(ds, out / "results.nc")
         times["write"] = time.perf_counter() - start
     finally:
         build.track_structure = track_structure
@@ -167,7 +185,7 @@ def worker(case: str) -> None:
             timed_case(scenario_text(**QUICK), out)
             result["warm_up"] = time.perf_counter() - start
             spec = QUICK if case == "quick" else CASES[case]
-            result |= timed_case(scenario_text(**spec), out)
+            result |= timed_case(scenario_text(**spec), out, stream=case in STREAMED)
         except MemoryError:
             result["failed"] = "MemoryError (address-space limit)"
         except Exception as error:  # noqa: BLE001 - reported, the other runs go on

@@ -34,6 +34,9 @@ the JSON Schema of ``railvib schema``, and each checks one number:
 * ``braking_train_on_bridge``: once the braking force is held, the first coupling carries
   3/4 of it (it decelerates the three coaches behind: F·M_behind/M), within 5 % over the last
   200 samples (the passage and the rails keep the couplings oscillating by a few kN);
+* ``track_window``: the car starts on rigid ground before the flexible-track window (its first
+  contact forces are its weight, 1e-9) and sinks into the track in it (rail displacement
+  > 0.1 mm; tests/verification/test_track_window.py checks the window against the full track);
 * ``passenger_train_on_bridge`` (three 48-DOF wagons): the couplings carry 2/3 and 1/3 of the
   braking force (5 %), and the running-safety table (Y/Q, ΔQ/Q0, ΣY) passes.
 """
@@ -103,6 +106,9 @@ def _check_number(name: str, scenario: rv.Scenario, ds) -> None:
     if name == "recorded_channels":  # only the channels asked for, every 4th step
         assert set(ds.data_vars) == set(scenario.output.channels)
         assert float(ds.time[1] - ds.time[0]) == pytest.approx(4 * ds.attrs["time_step"])
+    if name == "track_window":  # every wheel starts on rigid ground, then runs on the track
+        assert float(ds.wheel_position.isel(time=0).max()) < -float(scenario.track.flexible_length)
+        assert float(np.abs(ds.rail_displacement).max()) > 1e-4  # m: the wheels' sinking
     if name == "braking_train_on_bridge":  # the leading coupling holds back 3 of 4 coaches
         braking = float(scenario.traction.force)
         final = ds.coupling_force.sel(coupling="coupling[0]").isel(time=slice(-200, None))

@@ -2,12 +2,13 @@
 track window"): the track modelled over [−ℓ, L + ℓ] around the deck, the rails pinned at its
 ends and the supports stiffened on a ramp over its outer half, wheels outside on rigid ground.
 
-Case: one pitch-plane car (Manchester benchmark vehicle, 4 wheels, the last 21.56 m behind the first) at 60 m/s with
-Hertz contact over a 15 m simply supported deck (EI = 3e10 N m², 10 t/m, 1 % damping, 4 modes)
-on a lumped (``rails: 1``) three-layer ballasted track (120 MN/m pads, 150 kg sleepers on
-100 MN/m ballast, 300 kg ballast on 80 MN/m subgrade), track modes to 150 Hz, rails pinned;
-0.1 s after the exit. The reference is the default run, whose track covers every wheel position
-with a 10 m margin: [−33.9 m, 53.1 m] with a 2 m approach, [−92.1 m, 53.1 m] with 60 m.
+Case: one pitch-plane car (Manchester benchmark vehicle, 4 wheels, the last 21.56 m behind the
+first) at 60 m/s with Hertz contact over a 15 m simply supported deck (EI = 3e10 N m², 10 t/m,
+1 % damping, 4 modes) on a lumped (``rails: 1``) three-layer ballasted track (120 MN/m pads,
+150 kg sleepers on 100 MN/m ballast, 300 kg ballast on 80 MN/m subgrade), track modes to
+150 Hz, rails pinned; 0.1 s after the exit. The reference is the default run, whose track
+covers every wheel position with a 10 m margin: [−33.9 m, 53.1 m] with a 2 m approach,
+[−92.1 m, 53.1 m] with 60 m.
 
 * Limit case: a window wider than the full coverage is clipped to it (no ramp), so the
   structure and the run are the default run's, bitwise (``np.array_equal``).
@@ -36,6 +37,7 @@ with a 10 m margin: [−33.9 m, 53.1 m] with a 2 m approach, [−92.1 m, 53.1 m]
   10 m after; free ends: +110 %: measured while designing, docs/theory/track.md.)
 * The energy balance closes (Hertz: Newton iterations, 1e-8 of the energy scale; measured
   3.6e-12 with the window, 3.9e-12 without).
+* The static sinking on the ramp follows the smoothstep s(ξ) (Winkler: 3e-3; sleepers: 3e-2).
 * The shortest window 4π/β by hand; bad values are refused with the field, the value with its
   unit and what is valid; rail stations off the window are refused.
 """
@@ -46,8 +48,9 @@ import numpy as np
 import pytest
 
 import railvib as rv
+from railvib.assembly import physical_track_model
 from railvib.errors import ModelError
-from railvib.track import RailsOnWinklerFoundation
+from railvib.track import RailsOnPads, RailsOnWinklerFoundation
 
 SPAN, APPROACH = 15.0, 60.0
 SUPPORT = {"pads": {"stiffness": 120e6, "damping": 50e3},
@@ -137,6 +140,31 @@ def test_a_wheel_entering_the_window_sees_no_more_than_the_track_itself(long_app
     own = np.abs(long_approach.contact_force.values / long_approach.contact_force.values[0]
                  - 1)[ramp].max()  # fmt: skip
     assert change < 0.04 and change < 3 * own, (change, own)
+
+
+@pytest.mark.parametrize(
+    ("model", "tolerance"),
+    [(RailsOnWinklerFoundation(foundation={"stiffness": 5e7}, ends="pinned", rails=1,
+                               flexible_length=50.0), 3e-3),
+     (RailsOnPads(support={"pads": {"stiffness": 120e6},
+                           "sleepers": {"mass": 150.0, "ballast_stiffness": 100e6}},
+                  ends="pinned", rails=1, flexible_length=50.0), 3e-2)],
+    ids=["winkler", "pads"],
+)  # fmt: skip
+def test_static_sinking_on_the_ramp_follows_the_smoothstep(model, tolerance):
+    """On a slowly varying foundation w = Pβ/2k ∝ k^(−3/4) locally, so with the supports
+    stiffened by g = s^(−4/3) the static rail deflection under a load at x on the ramp is
+    s(ξ) = 3ξ² − 2ξ³ times the nominal one (at x = 0). The 25 m ramp is ~30/β long, so the
+    local (WKB) approximation holds: measured within 2e-3 of the nominal deflection on the
+    Winkler track, 2.3e-2 on discrete sleepers (the load at and between sleepers)."""
+    ell = 50.0
+    physical = physical_track_model(model, None, -ell, ell)
+    assert physical.layout.ramps == ((-ell, -0.5 * ell), (ell, 0.5 * ell))
+    xi = np.array([0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0])
+    x = -ell + 0.5 * ell * xi
+    sinking = np.array([physical.static_rail_displacement(p, p, 1.0)[0] for p in x])
+    nominal = physical.static_rail_displacement(0.0, 0.0, 1.0)[0]
+    np.testing.assert_allclose(sinking / nominal, xi**2 * (3 - 2 * xi), atol=tolerance)
 
 
 def test_the_energy_balance_closes_with_the_window():

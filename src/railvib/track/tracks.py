@@ -96,7 +96,7 @@ class _RailTrack(Model):
         """4π/β (m), β = (k/4EI)^¼ of one rail on :meth:`foundation_modulus` k: the shortest
         ``flexible_length``, whose inner half (nominal supports; the outer half is the ramp,
         :meth:`ramps`) spans 2π/β, over which the static deflection line
-        e^{−βx}(cos βx + sin βx) decays to e^{−2π} ≈ 0.2 % (Hetényi 1946, §2)."""
+        e^{−βx}(cos βx + sin βx) decays to e^{−2π} ≈ 0.2 % (Hetényi 1946)."""
         beta = (self.foundation_modulus() / (4 * self.rail.bending_stiffness)) ** 0.25
         return 4 * np.pi / beta
 

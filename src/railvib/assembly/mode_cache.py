@@ -4,11 +4,11 @@ A :class:`~railvib.track.TrackStructure` is a function of its
 :class:`~railvib.track.structure.TrackLayout` alone (the assembly reads nothing else), so the
 key is the SHA-256 of what the layout holds, taken *before* anything is assembled: the rail,
 support and foundation models (their validated JSON), the rail lines and spacing, the mesh
-nodes and hinges, the window's support ramps (``TrackLayout.ramps``; on pads they also show
-in the seats' stiffened supports), every seat (rail, position, on the deck or not, which
-support), the end conditions, the cut-off frequency, and of the deck its length, ω, ζ and its
-shapes at exactly the points the track rests on (``deck_samples``: a deck's shapes are functions, so they enter
-by the values the assembly reads), plus :data:`FORMAT` and the railvib version. The same
+nodes and hinges, the window's support ramps (``TrackLayout.ramps``; on pads they also show in
+the seats' stiffened supports), every seat (rail, position, on the deck or not, which support),
+the end conditions, the cut-off frequency, and of the deck its length, ω, ζ and its shapes at
+exactly the points the track rests on (``deck_samples``: a deck's shapes are functions, so they
+enter by the values the assembly reads), plus :data:`FORMAT` and the railvib version. The same
 description (any scenario, any sweep, any run) hits the same file; a changed field cannot hit a
 stale one. A hit skips the assembly and the eigen-solve: the file holds the sparse M, C, K, the
 output maps and the sign-fixed modes, so the structure read back equals the one computed.

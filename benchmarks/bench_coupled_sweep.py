@@ -5,7 +5,7 @@ rigid wheels) over a 25 m simply supported beam (6 modes), speeds 100–350 km/h
 * one-by-one: ``sweep(..., batch=False)``, i.e. ``case_summary(simulate(...))`` per speed
   (every channel recorded), timed on a subset of the speeds;
 * batched: ``sweep(...)`` over all speeds (``StateStream.fold_maxima``: the same kernel, the
-  maxima folded in the step loop, nothing recorded), serial and with ``executor="threads"``
+  maxima folded in the step loop, nothing recorded), ``executor="serial"`` and ``"threads"``
   (``--threads`` workers);
 * with ``--baseline PATH`` (a source tree, e.g. a worktree of the commit before issue 17's
   kernel work), that tree's one-by-one runs of the same subset, in a subprocess.
@@ -88,7 +88,7 @@ def main() -> None:
           f"{len(subset)}")  # fmt: skip
     for r in range(args.rounds):
         serial_s, reference = timed(lambda: sweep(model, {"speed": subset}, batch=False))
-        batched_s, batched = timed(lambda: sweep(model, {"speed": speeds}))
+        batched_s, batched = timed(lambda: sweep(model, {"speed": speeds}, executor="serial"))
         threads_s, threaded = timed(lambda: sweep(model, {"speed": speeds}, executor="threads",
                                                   workers=args.threads))  # fmt: skip
         per = {"one-by-one": serial_s / len(subset), "batched": batched_s / len(speeds),

@@ -76,8 +76,8 @@ def part_c():
     model = rv.Scenario(bridge=YANG_YAU, train=[{"type": "sprung_mass", "mass": 5750.0,
                         "stiffness": 1595e3}], speed=27.0, solver={"after_exit": 0.0})  # fmt: skip
     speeds = list(np.linspace(20.0, 80.0, 200))
-    sweep(model, {"speed": speeds[:2]})
-    serial_s, _ = timed(lambda: sweep(model, {"speed": speeds}))
+    sweep(model, {"speed": speeds[:2]}, executor="serial")
+    serial_s, _ = timed(lambda: sweep(model, {"speed": speeds}, executor="serial"))
     pool_s, _ = timed(lambda: sweep(model, {"speed": speeds}, executor="process", workers=2))
     ops_s = 0.0
     for v in speeds[:: 200 // 3][:3]:

@@ -32,7 +32,8 @@ def _controller():
 
 @contextmanager
 def one_blas_thread() -> Iterator[None]:
-    """BLAS on one thread inside the block (re-entrant, and safe across threads)."""
+    """BLAS on one thread inside the block, or the call of a function it decorates
+    (re-entrant, and safe across threads)."""
     global _inside, _limit
     with _lock:
         if _inside == 0:

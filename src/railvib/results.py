@@ -410,6 +410,7 @@ def wheel_terms(system: CoupledSystem, block, static_loads: np.ndarray | None):
     return on_modes, None if static is None else static_of(system, static), height
 
 
+@one_blas_thread()  # small products per block (railvib._blas)
 def record(stream: StateStream, channels: list[str] | None = None, decimate: int = 1,
            path: str | Path | None = None) -> xr.Dataset:  # fmt: skip
     """Collect the states of a run into a Dataset of named channels, one block of states at a
@@ -422,13 +423,6 @@ def record(stream: StateStream, channels: list[str] | None = None, decimate: int
     The energy balance (attrs ``energy_scale``, ``energy_residual``), the contact-loss count
     (``contact_loss_steps``) and the longitudinal-drift warning use every step, whatever is
     recorded."""
-    with one_blas_thread():  # small products per block (railvib._blas)
-        return _recorded(stream, channels, decimate, path)
-
-
-def _recorded(stream: StateStream, channels: list[str] | None, decimate: int,
-              path: str | Path | None) -> xr.Dataset:  # fmt: skip
-    """:func:`record`'s work."""
     from .io.result_sinks import FileSink, MemorySink
 
     if int(decimate) != decimate or decimate < 1:

@@ -54,3 +54,12 @@ def test_a_thread_that_leaves_first_does_not_restore_the_setting(two_threads):
         worker.join()
         assert blas_threads() == {1}
     assert blas_threads() == {2}
+
+
+def test_as_a_decorator_each_call_is_inside(two_threads):
+    @one_blas_thread()
+    def threads_inside():
+        return blas_threads()
+
+    assert threads_inside() == {1} and threads_inside() == {1}
+    assert blas_threads() == {2}

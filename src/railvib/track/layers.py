@@ -93,7 +93,8 @@ class Support(Model):
         if sleepers is not None:
             sleepers = scaled(sleepers, "ballast_stiffness", "ballast_damping",
                               "subgrade_stiffness", "subgrade_damping")  # fmt: skip
-        return Support(pads=scaled(self.pads, "stiffness", "damping"), sleepers=sleepers)
+        return self.model_copy(update={"pads": scaled(self.pads, "stiffness", "damping"),
+                                       "sleepers": sleepers})
 
 
 class WinklerFoundation(Model):

@@ -5,7 +5,12 @@
   V2 = a²/8, V3 = 0, V13 = 8b²π⁸/225 (Ishigami & Homma 1990; Saltelli et al. 2008, Global
   Sensitivity Analysis: The Primer, §4.9). Every first- and total-order estimate from a
   Saltelli design of N = 1024 must lie within its own 95 % bootstrap interval of the closed
-  form (observed: at most 0.13 of the half-width; half-widths 0.03–0.08).
+  form (observed: at most 0.18 of the half-width over 200 bootstrap streams). The intervals
+  must also be informative: every half-width below 0.15. The half-widths are themselves
+  bootstrap estimates of the resampling stream: over seeds 0–199 the largest, x1's ST,
+  ranged 0.070–0.102. A bound of 0.1 failed once in CI (0.1009) while seed 0 still drew
+  from the global stream (fixed: see the next test); 0.15 is 1.5× the largest seen, and an
+  interval that narrow still tells x3's S1 = 0 from x1's 0.31.
 * Morris μ* of a linear function equals its coefficients exactly and σ = 0 (each elementary
   effect of Y = Σ c_i u_i is c_i; Morris 1991).
 * Exceedance: P(Z > 1.6449) = 0.05 for a standard normal lies within the Wilson and bootstrap
@@ -51,7 +56,25 @@ def test_sobol_indices_of_the_ishigami_function_match_the_closed_form():
     assert list(table.factor) == ["x1", "x2", "x3"]
     assert np.all(np.abs(table.S1 - first) <= table.S1_conf), table
     assert np.all(np.abs(table.ST - total) <= table.ST_conf), table
-    assert np.all(table.S1_conf < 0.1) and np.all(table.ST_conf < 0.1)  # informative
+    assert np.all(table.S1_conf < 0.15) and np.all(table.ST_conf < 0.15)  # informative
+
+
+def test_sobol_intervals_come_from_the_seed_alone():
+    """SALib reads seed 0 as "unseeded" and would resample from the global NumPy stream, which
+    made the intervals depend on what ran before (a CI failure): the global stream must not
+    matter, and the seed must."""
+    factors = {f"x{i}": {"type": "uniform", "low": -np.pi, "high": np.pi} for i in (1, 2, 3)}
+    design = FactorDesign(design="sobol", samples=256, seed=1, factors=factors)
+    x = np.array([[v[f"x{i}"] for i in (1, 2, 3)] for v in design.sample_values()])
+    y = ishigami(x)
+    np.random.seed(11)  # noqa: NPY002 (the legacy global stream SALib fell back to)
+    first = sobol_indices(design, y, seed=0)
+    np.random.seed(12)  # noqa: NPY002
+    again = sobol_indices(design, y, seed=0)
+    other = sobol_indices(design, y, seed=1)
+    assert first.equals(again)
+    assert not np.array_equal(first.ST_conf, other.ST_conf)
+    assert np.array_equal(first.ST, other.ST)  # the estimates do not resample
 
 
 def test_morris_screening_of_a_linear_function():

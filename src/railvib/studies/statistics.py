@@ -182,14 +182,18 @@ def _all_finite(values: np.ndarray, what: str) -> np.ndarray:
 
 def sobol_indices(study: Study, values: np.ndarray, seed: int = 0) -> pd.DataFrame:
     """First- and total-order Sobol indices of the factors (``design: sobol``) with bootstrap
-    intervals at ``study.confidence`` (columns S1, S1_conf, ST, ST_conf: half-widths)."""
+    intervals at ``study.confidence`` (columns S1, S1_conf, ST, ST_conf: half-widths); the
+    bootstrap resamples are drawn from ``seed`` alone, so a call is reproducible."""
     if study.design != "sobol":
         raise ModelError(f"Sobol indices need design: sobol, not {study.design}")
     from SALib.analyze import sobol
 
     values = _all_finite(values, "Sobol indices")
+    # SALib reads a falsy seed (0) as "unseeded" and resamples from the global NumPy stream;
+    # a Generator is always truthy and is used as given, so every seed is reproducible.
     result = sobol.analyze(_problem(study), values, calc_second_order=False,
-                           conf_level=study.confidence, seed=seed)  # fmt: skip
+                           conf_level=study.confidence,
+                           seed=np.random.default_rng(seed))  # fmt: skip
     frame = result.to_df()[0].join(result.to_df()[1])
     return frame.rename_axis("factor").reset_index()
 

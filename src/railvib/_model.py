@@ -7,7 +7,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from .errors import ModelError
+from .errors import FieldProblems, ModelError
 
 
 def _location(loc: tuple[Any, ...], data: Any = None) -> str:
@@ -29,6 +29,13 @@ def _location(loc: tuple[Any, ...], data: Any = None) -> str:
         text += f".{part}" if text else str(part)
         node = node.get(part) if isinstance(node, Mapping) else None
     return text
+
+
+def _joined(where: str, path: str) -> str:
+    """The field path ``where`` followed by ``path``, a path relative to it."""
+    if not where or not path:
+        return where or path
+    return where + path if path.startswith("[") else f"{where}.{path}"
 
 
 def _names(problem: str, where: str) -> bool:
@@ -55,7 +62,12 @@ def problems_of(error: ValidationError, data: Any = None) -> list[str]:
         field = f"{where}: " if where else ""
         tag = f"{where}.type" if where else "type"
         nested = (item.get("ctx") or {}).get("error")
-        if isinstance(nested, ModelError):
+        if isinstance(nested, FieldProblems):
+            # a model validator's own problems, each at a path relative to the model
+            for path, text in nested.fields:
+                at = _joined(where, path)
+                lines.append(f"{at}: {text}" if at else text)
+        elif isinstance(nested, ModelError):
             # a ModelError raised inside a validator (a catalogue look-up) already names its
             # problems, often by this very field: its lines, with the path once, not its title
             lines += [p if _names(p, where) else f"{field}{p}" for p in nested.problems]

@@ -24,6 +24,16 @@ class ModelError(RailvibError, ValueError):
         super().__init__(f"{title}:\n{lines}")
 
 
+class FieldProblems(ModelError):
+    """What a model's own validator finds wrong, each problem as ``(path, text)``: ``path``
+    relative to that model ("" for the model as a whole). Validation puts the enclosing
+    model's path in front, so each problem names its full field path on a line of its own."""
+
+    def __init__(self, problems: list[tuple[str, str]]) -> None:
+        self.fields = list(problems)
+        super().__init__([f"{path}: {text}" if path else text for path, text in self.fields])
+
+
 class NumericalError(RailvibError, RuntimeError):
     """Numerical failure during time integration (non-finite state, divergence)."""
 

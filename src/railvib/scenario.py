@@ -24,7 +24,7 @@ from .bridges.stations import (
 )
 from .contact import Contact, RigidContact
 from .contact.tangential import Creep
-from .errors import ModelError
+from .errors import FieldProblems, ModelError
 from .irregularity import Irregularity
 from .limits import DEFAULT_MAX_MEMORY, DEFAULT_MAX_STEPS
 from .track import Alignment, Track
@@ -90,14 +90,14 @@ class SolverSettings(Model):
     def _alpha_only_for_hht(self) -> SolverSettings:
         problems = []
         if self.method != "hht" and self.alpha is not None:
-            problems.append(f"alpha = {self.alpha:.6g} applies only to method 'hht'; remove it "
-                            "or set method: hht")  # fmt: skip
+            problems.append(("alpha", f"{self.alpha:.6g} applies only to method 'hht'; remove "
+                             "it or set method: hht"))  # fmt: skip
         for name in ("relative_tolerance", "absolute_tolerance"):
             if self.method in ("newmark", "hht") and getattr(self, name) is not None:
-                problems.append(f"{name} applies only to the Runge–Kutta methods (dop853, "
-                                f"rk45), not to method '{self.method}'")  # fmt: skip
+                problems.append((name, "applies only to the Runge–Kutta methods (dop853, "
+                                 f"rk45), not to method '{self.method}'"))  # fmt: skip
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     @property
@@ -217,21 +217,22 @@ class Scenario(Model):
         if self.bridge is None:
             problems = []
             if self.solver.duration is None:
-                problems.append("solver.duration is required without a bridge (e.g. '2 s')")
+                problems.append(("solver.duration", "required without a bridge (e.g. '2 s')"))
             if self.output.stations:
-                problems.append("output.stations need a bridge; remove them or add a bridge")
+                problems.append(("output.stations", "need a bridge; remove them or add a "
+                                 "bridge"))  # fmt: skip
             if problems:
-                raise ValueError("; ".join(problems))
+                raise FieldProblems(problems)
             return self
         span = self.bridge.span
         bad = [
-            f"output.stations[{i}] = {format_value(x, 'm')} is outside the span; "
-            f"stations must lie in [0 m, {format_value(span, 'm')}]"
+            (f"output.stations[{i}]", f"{format_value(x, 'm')} is outside the span; stations "
+             f"must lie in [0 m, {format_value(span, 'm')}]")
             for i, x in enumerate(self.output.stations or [])
             if x > span
-        ]
+        ]  # fmt: skip
         if bad:
-            raise ValueError("; ".join(bad))
+            raise FieldProblems(bad)
         return self
 
     @model_validator(mode="after")
@@ -244,17 +245,18 @@ class Scenario(Model):
             kappa = np.asarray(alignment.curvature(alignment.chainage(
                 np.linspace(0.0, bridge.span, 5))))  # fmt: skip
         except ModelError as error:
-            raise ValueError(f"alignment: the bridge must lie on it; {error}") from None
+            raise FieldProblems([("alignment", f"the bridge must lie on it; {p}")
+                                 for p in error.problems]) from None
         expected = (1.0 if bridge.turn == "left" else -1.0) / bridge.radius
         if np.abs(kappa - expected).max() > 0.01 * abs(expected):
             worst = float(kappa[np.argmax(np.abs(kappa - expected))])
             where = "a tangent" if worst == 0 else (
                 f"a {'left' if worst > 0 else 'right'} curve of radius "
                 f"{format_value(1 / abs(worst), 'm')}")  # fmt: skip
-            raise ValueError(
-                f"bridge: a curved_beam (radius {format_value(bridge.radius, 'm')}, turn "
+            raise FieldProblems([("bridge", (
+                f"a curved_beam (radius {format_value(bridge.radius, 'm')}, turn "
                 f"{bridge.turn}) must lie on a curve of its radius and direction; the alignment "
-                f"puts it on {where} (move alignment.bridge_at or change bridge.radius/turn)")
+                f"puts it on {where} (move alignment.bridge_at or change bridge.radius/turn)"))])
         return self
 
     def span_bounds(self) -> list[tuple[float, float]]:

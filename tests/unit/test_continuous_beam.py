@@ -173,7 +173,7 @@ def test_cutoff_frequency_keeps_modes_below_it():
         ({"supports": ["pinned", "free"]}, "rigid body"),
         ({"supports": ["free", "free"]}, "rigid body"),
         ({"torsional_stiffness": GJ}, "polar_mass_moment"),
-        ({"warping_stiffness": ECW}, "warping_stiffness needs"),
+        ({"warping_stiffness": ECW}, "warping_stiffness: needs torsional_stiffness"),
         ({"modes": 100, "elements_per_span": 4}, "more modes"),
         ({"modes": None, "cutoff_frequency": 0.1}, "below the first natural frequency"),
         ({"modes": None}, "exactly one"),

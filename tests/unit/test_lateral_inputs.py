@@ -29,9 +29,9 @@ def test_wheelsets_that_steer_need_a_creep_model():
 
 @pytest.mark.parametrize("creep, message", [
     ({"type": "kalker_linear", "f11": 1e7}, "give all of f11, f22, f23, f33 or none"),
-    ({"type": "kalker_linear"}, "rail_profile_radius (m) is required"),
+    ({"type": "kalker_linear"}, "rail_profile_radius: required (m)"),
     ({"type": "fastsim", "f11": 1e7, "f22": 1e7, "f23": 0, "f33": 0,
-      "friction_coefficient": 0.3}, "rail_profile_radius (m) is required for the contact ellipse"),
+      "friction_coefficient": 0.3}, "rail_profile_radius: required (m) for the contact ellipse"),
     ({"type": "saturated_kalker", "rail_profile_radius": 0.3}, "friction_coefficient"),
     ({"type": "saturated_kalker", "rail_profile_radius": 0.3, "friction_coefficient": 1.5},
      "friction_coefficient"),

@@ -10,8 +10,11 @@ import re
 import numpy as np
 import pytest
 import yaml
+from pydantic import model_validator
 
 import railvib as rv
+from railvib._model import Model
+from railvib.errors import FieldProblems
 
 ISSUE_EXAMPLE = """\
 bridge:
@@ -236,10 +239,10 @@ def test_every_station_outside_the_span_is_listed():
     data = _set(valid(), "output.stations", ["30 m", "12 m", "26 m"])
     with pytest.raises(rv.ModelError) as info:
         rv.Scenario(**data)
-    text = str(info.value)
-    assert "output.stations[0] = 30 m" in text
-    assert "output.stations[2] = 26 m" in text
-    assert "stations[1]" not in text
+    assert info.value.problems == [
+        f"output.stations[{i}]: {x} is outside the span; stations must lie in [0 m, 25 m]"
+        for i, x in ((0, "30 m"), (2, "26 m"))
+    ]
 
 
 def test_stations_on_the_supports_are_valid():
@@ -404,3 +407,32 @@ def test_default_stations_are_quarter_points_and_midspan():
     np.testing.assert_allclose(ds.station.values, [6.25, 12.5, 18.75])
     empty = rv.Scenario(**_set(valid(), "output", {}))
     assert empty.stations() == [6.25, 12.5, 18.75]
+
+
+class _Checked(Model):
+    """A model whose validator finds problems at three relative paths."""
+
+    a: float = 1.0
+
+    @model_validator(mode="after")
+    def _check(self) -> _Checked:
+        raise FieldProblems([("a", "bad a"), ("b[0]", "bad b"), ("", "bad as a whole")])
+
+
+class _Holder(Model):
+    inner: _Checked | None = None
+    items: list[_Checked] = []
+
+
+def test_a_validators_problems_get_their_full_field_paths():
+    """FieldProblems paths are relative to the model that raises them: each problem gets the
+    enclosing path in front, on a line of its own (never joined with '; ')."""
+    with pytest.raises(rv.ModelError) as direct:
+        _Checked()
+    assert direct.value.problems == ["a: bad a", "b[0]: bad b", "bad as a whole"]
+    with pytest.raises(rv.ModelError) as nested:
+        _Holder(inner={}, items=[{"a": 2.0}])
+    assert nested.value.problems == [
+        "inner.a: bad a", "inner.b[0]: bad b", "inner: bad as a whole",
+        "items[0].a: bad a", "items[0].b[0]: bad b", "items[0]: bad as a whole",
+    ]  # fmt: skip

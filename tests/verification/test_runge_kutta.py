@@ -53,7 +53,7 @@ def test_singular_mass_and_misplaced_tolerances_are_refused():
         "solver": {"method": "rk45", "duration": 0.1}})  # fmt: skip
     with pytest.raises(ModelError, match="wheel.bounce have none"):
         rv.simulate(scenario)
-    with pytest.raises((ModelError, ValueError), match="relative_tolerance applies only"):
+    with pytest.raises((ModelError, ValueError), match="relative_tolerance: applies only"):
         rv.Scenario.model_validate({"train": [{"type": "moving_force", "load": 1e5}],
                                     "speed": 20.0, "solver": {"duration": 0.1,
                                                               "relative_tolerance": 1e-6}})

@@ -193,19 +193,27 @@ def test_shortest_window_is_four_pi_over_beta():
     [
         ({"flexible_length": -5.0}, ["track.flexible_length", "must be > 0 m"]),
         ({"flexible_length": "0 m"}, ["track.flexible_length", "must be > 0 m"]),
-        ({"flexible_length": "3 m"}, ["flexible_length = 3 m", "4π/β = 10.4", "at least"]),
+        ({"flexible_length": "3 m"},
+         ["track.flexible_length: 3 m is shorter than 4π/β = 10.4", "at least"]),
         ({"flexible_length": "20 m", "ends": "free"},
-         ["flexible_length = 20 m", "ends: pinned", "got ends: free"]),
+         ["track.ends: free with flexible_length = 20 m", "needs ends: pinned"]),
         ({"flexible_length": "20 kg"}, ["flexible_length"]),
     ],
 )
 def test_bad_windows_are_refused(changes, expected):
+    """Each problem names its full field path (track.flexible_length, track.ends)."""
     with pytest.raises(ModelError) as caught:
         scenario(**changes)
     text = str(caught.value)
-    assert "track" in text
     for part in expected:
         assert part in text, (part, text)
+
+
+def test_every_window_problem_is_listed_on_its_own_line():
+    with pytest.raises(ModelError) as caught:
+        scenario(flexible_length="3 m", ends="free")
+    assert [p.split(":")[0] for p in caught.value.problems] == ["track.ends",
+                                                                "track.flexible_length"]
 
 
 def test_rail_stations_off_the_window_are_refused():

@@ -38,7 +38,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from .._model import Model
-from ..errors import ModelError
+from ..errors import FieldProblems, ModelError
 from ..units import PLAUSIBLE, quantity
 from ._common import CutoffFrequency, Modes, SpanLength, check_truncation, retained_or_refused
 from .levy import LevyModes, lowest_levy_modes
@@ -186,33 +186,33 @@ class CableStayedBridge(PlateDeck):
         check_truncation(self.modes, self.cutoff_frequency)
         half, length, problems = self.width / 2, self.span, []
         if abs(self.track_offset) >= half:
-            problems.append(f"track_offset = {self.track_offset:.6g} m is off the deck; it must "
-                            f"lie in (-{half:.6g} m, {half:.6g} m)")  # fmt: skip
+            problems.append(("track_offset", f"{self.track_offset:.6g} m is off the deck; it "
+                             f"must lie in (-{half:.6g} m, {half:.6g} m)"))  # fmt: skip
         for name in ("tower_positions", "piers"):
             for i, x in enumerate(getattr(self, name) or []):
                 if not 0 < x < length:
-                    problems.append(f"{name}[{i}] = {x:.6g} m must lie inside the deck "
-                                    f"(0 m, {length:.6g} m)")  # fmt: skip
+                    problems.append((f"{name}[{i}]", f"{x:.6g} m must lie inside the deck "
+                                     f"(0 m, {length:.6g} m)"))  # fmt: skip
         lateral = [("cables.planes", self.cables.planes), ("bearings", self.bearings)]
         for name, values in lateral:
             for i, y in enumerate(values or []):
                 if abs(y) > half:
-                    problems.append(f"{name}[{i}] = {y:.6g} m is off the deck (|y| <= "
-                                    f"{half:.6g} m)")  # fmt: skip
+                    problems.append((f"{name}[{i}]", f"{y:.6g} m is off the deck (|y| <= "
+                                     f"{half:.6g} m)"))  # fmt: skip
         if self.tower.deck_level >= self.tower.height:
-            problems.append(f"tower.deck_level = {self.tower.deck_level:.6g} m must be below "
-                            f"tower.height = {self.tower.height:.6g} m")  # fmt: skip
+            problems.append(("tower.deck_level", f"{self.tower.deck_level:.6g} m must be "
+                             f"below tower.height = {self.tower.height:.6g} m"))  # fmt: skip
         if not problems:
             for i, x in enumerate(self.tower_x):
                 for side, name in ((-1, "entry"), (1, "exit")):
                     if not self._anchor_distances(x, side).size:
-                        problems.append(
-                            f"no cable of tower {i + 1} at x = {x:.6g} m fits on its {name} "
-                            f"side: cables.first_anchor = {self.cables.first_anchor:.6g} m "
-                            "reaches beyond the deck end or the middle between two towers"
-                        )  # fmt: skip
+                        problems.append(("cables.first_anchor", (
+                            f"{self.cables.first_anchor:.6g} m leaves no cable of tower "
+                            f"{i + 1} at x = {x:.6g} m on its {name} side: it reaches beyond "
+                            "the deck end or the middle between two towers"
+                        )))  # fmt: skip
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     # -- geometry -------------------------------------------------------------------------

@@ -33,6 +33,7 @@ import numpy as np
 from pydantic import Discriminator, Field, Tag, model_validator
 
 from .._model import Model
+from ..errors import FieldProblems
 from ..units import quantity
 from ._common import CutoffFrequency, Modes, SpanLength, check_truncation, retained
 from .modal import ModalBridge, NodalShapes
@@ -158,18 +159,19 @@ class ContinuousBeam(Model):
         check_truncation(self.modes, self.cutoff_frequency)
         problems = []
         if self.supports is not None and len(self.supports) != len(self.spans) + 1:
-            problems.append(f"supports: {len(self.supports)} given for {len(self.spans)} spans; "
-                            f"give len(spans) + 1 = {len(self.spans) + 1}")  # fmt: skip
+            problems.append(("supports", f"{len(self.supports)} given for {len(self.spans)} "
+                             f"spans; give len(spans) + 1 = {len(self.spans) + 1}"))  # fmt: skip
         if (self.torsional_stiffness is None) != (self.polar_mass_moment is None):
-            problems.append("torsion needs both torsional_stiffness and polar_mass_moment "
-                            "(or neither, for bending only)")  # fmt: skip
+            problems.append(("", "torsion needs both torsional_stiffness and "
+                             "polar_mass_moment (or neither, for bending only)"))  # fmt: skip
         if self.warping_stiffness > 0 and self.torsional_stiffness is None:
-            problems.append("warping_stiffness needs torsional_stiffness and polar_mass_moment")
+            problems.append(("warping_stiffness", "needs torsional_stiffness and "
+                             "polar_mass_moment"))  # fmt: skip
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         problems = self._mechanisms()
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         retained(self._all_frequencies(), self.modes, self.cutoff_frequency)
         return self
 
@@ -205,8 +207,8 @@ class ContinuousBeam(Model):
     def has_torsion(self) -> bool:
         return self.torsional_stiffness is not None
 
-    def _mechanisms(self) -> list[str]:
-        """Rigid-body motions the supports leave free (w = a + b x; θ = c)."""
+    def _mechanisms(self) -> list[tuple[str, str]]:
+        """Rigid-body motions the supports leave free (w = a + b x; θ = c), at ``supports``."""
         rows, twist_held = [], False
         for x, support in zip(self.support_positions, self.support_list, strict=True):
             if support != "free":
@@ -217,14 +219,14 @@ class ContinuousBeam(Model):
             twist_held |= support != "free"
         problems = []
         if not rows or np.linalg.matrix_rank(np.array(rows)) < 2:
-            problems.append(
-                "supports leave the deck free to move as a rigid body (it needs two "
-                "vertical restraints, or one fixed end); got "
+            problems.append(("supports", (
+                "leave the deck free to move as a rigid body (it needs two vertical "
+                "restraints, or one fixed end); got "
                 f"{[s if isinstance(s, str) else s.type for s in self.support_list]}"
-            )
+            )))  # fmt: skip
         if self.has_torsion and not twist_held:
-            problems.append("no support restrains the twist; make at least one pinned, fixed or "
-                            "an elastic bearing")  # fmt: skip
+            problems.append(("supports", "none restrains the twist; make at least one "
+                             "pinned, fixed or an elastic bearing"))  # fmt: skip
         return problems
 
     # -- finite elements ----------------------------------------------------------------

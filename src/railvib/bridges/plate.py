@@ -19,6 +19,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from .._model import Model
+from ..errors import FieldProblems
 from ..units import PLAUSIBLE, quantity
 from ._common import CutoffFrequency, Modes, SpanLength, check_truncation, retained_or_refused
 from .levy import LevyModes, PlateRigidities, levy_modes, lowest_levy_modes, select
@@ -84,16 +85,17 @@ class PlateDeck(Model):
         stiffness = [self.youngs_modulus is not None, self.flexural_rigidity is not None,
                      self.orthotropic is not None]  # fmt: skip
         if sum(stiffness) != 1:
-            problems.append("give exactly one of youngs_modulus (with thickness), "
-                            "flexural_rigidity or orthotropic")  # fmt: skip
+            problems.append(("", "give exactly one of youngs_modulus (with thickness), "
+                             "flexural_rigidity or orthotropic"))  # fmt: skip
         if self.youngs_modulus is not None and self.thickness is None:
-            problems.append("youngs_modulus needs thickness (m)")
+            problems.append(("youngs_modulus", "needs thickness (m)"))
         if (self.density is None) == (self.mass_per_area is None):
-            problems.append("give exactly one of density (with thickness) or mass_per_area")
+            problems.append(("", "give exactly one of density (with thickness) or "
+                             "mass_per_area"))  # fmt: skip
         if self.density is not None and self.thickness is None:
-            problems.append("density needs thickness (m)")
+            problems.append(("density", "needs thickness (m)"))
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     def rigidities(self) -> PlateRigidities:

@@ -22,7 +22,7 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from .._model import Model
-from ..errors import ModelError
+from ..errors import FieldProblems, ModelError
 from ..laws import LawInstance, law
 from ..units import PLAUSIBLE, format_value, quantity
 from .hertz import hertz_coefficient
@@ -82,28 +82,29 @@ class HertzContact(Model):
     def _one_source(self) -> HertzContact:
         problems = []
         if (self.coefficient is None) == (self.wheel_radius is None):
-            problems.append("give exactly one of 'coefficient' (N/m^1.5, e.g. 9e10) or "
-                            "'wheel_radius' (e.g. '0.43 m')")  # fmt: skip
+            problems.append(("", "give exactly one of 'coefficient' (N/m^1.5, e.g. 9e10) or "
+                             "'wheel_radius' (e.g. '0.43 m')"))  # fmt: skip
         if self.rail_profile_radius is not None and self.wheel_radius is None:
-            problems.append("rail_profile_radius needs wheel_radius (Hertz's theory uses both)")
+            problems.append(("rail_profile_radius", "needs wheel_radius (Hertz's theory uses "
+                             "both)"))  # fmt: skip
         if self.wheel_profile_radius is not None and self.rail_profile_radius is None:
-            problems.append("wheel_profile_radius needs rail_profile_radius")
+            problems.append(("wheel_profile_radius", "needs rail_profile_radius"))
         if not problems and self.rail_profile_radius is not None:
             try:
                 self.hertz_coefficient  # noqa: B018 (checks the geometry)
             except ModelError as error:
-                problems += error.problems
+                problems += [("", problem) for problem in error.problems]
         if not problems and self.coefficient is None:
             low, high = HERTZ_COEFFICIENT_RANGE
             value = self.hertz_coefficient
             if not low <= value <= high:
-                problems.append(
+                problems.append(("", (
                     f"the Hertz coefficient {format_value(value, 'N/m^1.5')} from the wheel and "
                     f"rail radii is outside [{low:.0e}, {high:.0e}] N/m^1.5 ({PLAUSIBLE}); "
                     "check wheel_profile_radius and rail_profile_radius"
-                )
+                )))  # fmt: skip
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     @property

@@ -26,7 +26,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from .._model import Model
-from ..errors import ModelError
+from ..errors import FieldProblems, ModelError
 from ..laws import LawInstance, law
 from ..units import quantity
 from .creep import creep_coefficients, kalker_coefficients
@@ -59,14 +59,14 @@ class _Creep(Model):
         problems = []
         if any(given) and not all(given):
             missing = [f for f, g in zip(COEFFICIENTS, given, strict=True) if not g]
-            problems.append(f"give all of f11, f22, f23, f33 or none; missing {missing}")
+            problems.append(("", f"give all of f11, f22, f23, f33 or none; missing {missing}"))
         if self.rail_profile_radius is None and (not all(given) or self._needs_ellipse):
             why = ("the contact ellipse" if self._needs_ellipse
                    else "the coefficients from the Hertz ellipse")  # fmt: skip
-            problems.append(f"rail_profile_radius (m) is required for {why}; e.g. 0.3 m for "
-                            "60E1/UIC60")  # fmt: skip
+            problems.append(("rail_profile_radius", f"required (m) for {why}; e.g. 0.3 m "
+                             "for 60E1/UIC60"))  # fmt: skip
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     @property

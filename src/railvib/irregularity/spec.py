@@ -37,7 +37,7 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from .._model import Model
-from ..errors import ModelError
+from ..errors import FieldProblems, ModelError
 from ..units import format_value, quantity
 from .defects import (
     DEFAULT_STEP_LENGTH,
@@ -216,38 +216,39 @@ class Irregularity(Model):
     def _consistent(self) -> Irregularity:
         problems = []
         if self.wavelength_max <= self.wavelength_min:
-            problems.append(
-                f"wavelength_max: {format_value(self.wavelength_max, 'm')} must exceed "
+            problems.append((
+                "wavelength_max", f"{format_value(self.wavelength_max, 'm')} must exceed "
                 f"wavelength_min = {format_value(self.wavelength_min, 'm')}"
-            )
+            ))
         if self.psd is not None:
             if self.seed is None:
-                problems.append("seed: required with psd (randomness is explicit), e.g. seed: 1")
+                problems.append(("seed", "required with psd (randomness is explicit), e.g. "
+                                 "seed: 1"))  # fmt: skip
             available = psd_components(self.psd)
             for name in self.components:
                 if name not in available:
-                    problems.append(
-                        f"components: {self.psd} defines no {name!r} spectrum; it defines "
+                    problems.append((
+                        "components", f"{self.psd} defines no {name!r} spectrum; it defines "
                         f"{', '.join(available)}"
-                    )
+                    ))
             if len(set(self.components)) != len(self.components):
-                problems.append(f"components: listed twice in {list(self.components)}")
+                problems.append(("components", f"listed twice in {list(self.components)}"))
         else:
             default_components = type(self).model_fields["components"].default
             for name in ("seed", "components", "sample_spacing", "terms"):
                 value = getattr(self, name)
                 if value is not None and not (name == "components" and value == default_components):
-                    problems.append(f"{name}: applies only with psd; give psd or remove {name}")
+                    problems.append((name, f"applies only with psd; give psd or remove {name}"))
         if self.sample_spacing is not None and self.sample_spacing > self.wavelength_min / 4:
-            problems.append(
-                f"sample_spacing: {format_value(self.sample_spacing, 'm')} is too coarse for "
+            problems.append((
+                "sample_spacing", f"{format_value(self.sample_spacing, 'm')} is too coarse for "
                 f"wavelength_min = {format_value(self.wavelength_min, 'm')}; use at most "
                 f"wavelength_min/4, preferably /{POINTS_PER_SHORTEST_WAVELENGTH}"
-            )
+            ))
         if self.method == "fft" and self.terms is not None:
-            problems.append("terms: applies to method cosine_sum only")
+            problems.append(("terms", "applies to method cosine_sum only"))
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     # -- building -----------------------------------------------------------------------------

@@ -38,7 +38,7 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from .._model import Model
-from ..errors import ModelError
+from ..errors import FieldProblems, ModelError
 from ..scenario import Scenario, Speed
 from .fields import with_field
 
@@ -197,49 +197,50 @@ class FactorDesign(Model):
     def _consistent(self) -> FactorDesign:
         problems = self._problems()
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
-    def _problems(self) -> list[str]:
+    def _problems(self) -> list[tuple[str, str]]:
+        """(field path, problem) pairs; none for a consistent design."""
         problems = []
         kinds = {name: factor.type for name, factor in self.factors.items()}
         if self.design == "grid":
             if self.samples is not None:
-                problems.append("samples: a grid runs every combination of levels; remove it")
+                problems.append(("samples", "a grid runs every combination of levels; remove it"))
             for name, kind in kinds.items():
                 if kind not in ("levels", "realisation"):
-                    problems.append(f"factors.{name}: a grid takes levels (a list) or a "
-                                    f"realisation with count; got {kind}")  # fmt: skip
+                    problems.append((f"factors.{name}", f"a grid takes levels (a list) or a "
+                                     f"realisation with count; got {kind}"))  # fmt: skip
                 elif kind == "realisation" and self.factors[name].count is None:
-                    problems.append(f"factors.{name}: give count (realisations on the grid)")
+                    problems.append((f"factors.{name}", "give count (realisations on the grid)"))
         else:
             if self.samples is None:
-                problems.append(f"samples: required with design {self.design}")
+                problems.append(("samples", f"required with design {self.design}"))
             for name, kind in kinds.items():
                 if kind == "levels":
-                    problems.append(f"factors.{name}: design {self.design} samples "
-                                    "distributions (uniform, normal, lognormal); levels are "
-                                    "for the grid")  # fmt: skip
+                    problems.append((f"factors.{name}", f"design {self.design} samples "
+                                     "distributions (uniform, normal, lognormal); levels are "
+                                     "for the grid"))  # fmt: skip
                 elif kind == "realisation" and self.factors[name].count is not None:
-                    problems.append(f"factors.{name}: count applies to the grid only (one "
-                                    "realisation per sample here)")  # fmt: skip
+                    problems.append((f"factors.{name}", "count applies to the grid only (one "
+                                     "realisation per sample here)"))  # fmt: skip
                 elif kind == "realisation" and self.design in ("sobol", "morris"):
-                    problems.append(f"factors.{name}: a realisation is not a scalar factor; "
-                                    f"{self.design} indices need scalar factors (fix the seed "
-                                    "in the scenario)")  # fmt: skip
+                    problems.append((f"factors.{name}", f"a realisation is not a scalar factor; "
+                                     f"{self.design} indices need scalar factors (fix the seed "
+                                     "in the scenario)"))  # fmt: skip
                 elif kind != "uniform" and self.design == "morris":
-                    problems.append(f"factors.{name}: Morris levels span the factor's range; "
-                                    f"give a uniform (low, high), not {kind}")  # fmt: skip
+                    problems.append((f"factors.{name}", f"Morris levels span the factor's range; "
+                                     f"give a uniform (low, high), not {kind}"))  # fmt: skip
             if not any(k != "realisation" for k in kinds.values()) and self.design != (
                 "monte_carlo"
             ):
-                problems.append(f"factors: design {self.design} needs a distribution factor")
+                problems.append(("factors", f"design {self.design} needs a distribution factor"))
         needs_seed = self.design != "grid" or "realisation" in kinds.values()
         if needs_seed and self.seed is None:
-            problems.append(f"seed: required with design {self.design} or realisations "
-                            "(randomness is explicit), e.g. seed: 1")  # fmt: skip
+            problems.append(("seed", f"required with design {self.design} or realisations "
+                             "(randomness is explicit), e.g. seed: 1"))  # fmt: skip
         if self.design == "sobol" and self.samples and self.samples & (self.samples - 1):
-            problems.append(f"samples: Sobol sequences need a power of 2, got {self.samples}")
+            problems.append(("samples", f"Sobol sequences need a power of 2, got {self.samples}"))
         return problems
 
     # -- the design -------------------------------------------------------------------------
@@ -326,16 +327,16 @@ class Study(FactorDesign):
     track: Literal["ballasted", "direct_fastening"] = Field(
         "ballasted", description="EN 1990 A2.4.4.2.1(4)P deck-acceleration limit")
 
-    def _problems(self) -> list[str]:
+    def _problems(self) -> list[tuple[str, str]]:
         problems = super()._problems()
         if "speed" in self.factors and self.speeds is not None:
-            problems.append("speeds: speed is already a factor; remove one of them")
+            problems.append(("speeds", "speed is already a factor; remove one of them"))
         for name, factor in self.factors.items():
             for probe in _probes(factor):
                 try:
                     with_field(self.scenario, name, probe)
                 except ModelError as error:
-                    problems += [f"factors.{name}: {p}" for p in error.problems]
+                    problems += [(f"factors.{name}", p) for p in error.problems]
         return list(dict.fromkeys(problems))
 
     def cases(self) -> list[StudyCase]:

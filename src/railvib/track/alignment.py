@@ -39,7 +39,7 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from .._model import Model
-from ..errors import ModelError
+from ..errors import FieldProblems, ModelError
 from ..units import GRAVITY, format_value, quantity
 
 # -- segments ---------------------------------------------------------------------------------
@@ -276,30 +276,30 @@ class Alignment(Model):
         for i, seg in enumerate(self.segments):
             if isinstance(seg, TransitionSegment):
                 if i == 0 or i == n - 1:
-                    problems.append(
-                        f"segments[{i}]: a transition runs from the previous segment to the "
+                    problems.append((
+                        f"segments[{i}]", "a transition runs from the previous segment to the "
                         "next one, so it needs a segment on each side (add a tangent or curve)"
-                    )
+                    ))
                 elif isinstance(self.segments[i + 1], TransitionSegment):
-                    problems.append(
-                        f"segments[{i + 1}]: two transitions in a row (segments[{i}] and "
+                    problems.append((
+                        f"segments[{i + 1}]", f"two transitions in a row (segments[{i}] and "
                         f"segments[{i + 1}]); join them into one or put a segment between"
-                    )
+                    ))
             if isinstance(seg, CurveSegment) and seg.cant is not None:
                 if not abs(seg.cant) < self.rail_spacing:
-                    problems.append(
-                        f"segments[{i}].cant: {format_value(seg.cant, 'm')} is not valid; "
+                    problems.append((
+                        f"segments[{i}].cant", f"{format_value(seg.cant, 'm')} is not valid; "
                         f"|cant| must be < rail_spacing = {format_value(self.rail_spacing, 'm')}"
-                    )
+                    ))
         if self.bridge_at is not None:
             end = self.start + sum(seg.length for seg in self.segments)
             if not self.start <= self.bridge_at <= end:
-                problems.append(
-                    f"bridge_at: {format_value(self.bridge_at, 'm')} lies outside the alignment "
+                problems.append((
+                    "bridge_at", f"{format_value(self.bridge_at, 'm')} lies outside the alignment "
                     f"[{format_value(self.start, 'm')}, {format_value(end, 'm')}]"
-                )
+                ))
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     # -- layout -------------------------------------------------------------------------------

@@ -21,7 +21,7 @@ from pydantic import Field, model_validator
 
 from .._model import Model
 from ..bridges import ModalBridge
-from ..errors import ModelError
+from ..errors import FieldProblems, ModelError
 from ..units import format_value, quantity
 from .layers import Rail, Support, WinklerFoundation
 from .rail import RailMesh, uniform_nodes, with_nodes_at
@@ -69,23 +69,23 @@ class _RailTrack(Model):
         length = format_value(self.flexible_length, "m")
         problems = []
         if self.ends != "pinned":
-            problems.append(
-                f"flexible_length = {length} needs ends: pinned (got ends: {self.ends}): a "
-                "wheel entering the window onto a free rail end loads it with a step and "
+            problems.append(("ends", (
+                f"{self.ends} with flexible_length = {length}; the window needs ends: pinned: "
+                "a wheel entering the window onto a free rail end loads it with a step and "
                 "sinks ~4× the static deflection of a continuous rail (docs/theory/track.md)"
-            )
+            )))  # fmt: skip
         shortest = self.shortest_window()
         if self.flexible_length < shortest:
-            problems.append(
-                f"flexible_length = {length} is shorter than 4π/β = "
-                f"{format_value(shortest, 'm')}: the inner half of the window, with the "
-                "nominal supports, must span one wavelength 2π/β of the rail's static "
-                "deflection on the ground support (β = (k/4EI)^¼) so the ramp does not stiffen "
-                f"the track on the deck; use at least {format_value(shortest, 'm')} (tens of "
-                "metres keep the wheels' entry transient off the deck)"
-            )
+            problems.append(("flexible_length", (
+                f"{length} is shorter than 4π/β = {format_value(shortest, 'm')}: the inner "
+                "half of the window, with the nominal supports, must span one wavelength 2π/β "
+                "of the rail's static deflection on the ground support (β = (k/4EI)^¼) so the "
+                f"ramp does not stiffen the track on the deck; use at least "
+                f"{format_value(shortest, 'm')} (tens of metres keep the wheels' entry "
+                "transient off the deck)"
+            )))  # fmt: skip
         if problems:
-            raise ValueError("; ".join(problems))
+            raise FieldProblems(problems)
         return self
 
     def foundation_modulus(self) -> float:

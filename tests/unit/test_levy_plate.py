@@ -151,8 +151,10 @@ def test_cutoff_keeps_every_mode_below_it():
 
 
 def test_invalid_plates_are_refused():
-    """Track axis off the deck; two stiffness or no mass inputs: one error naming them."""
-    with pytest.raises(rv.ModelError, match="track_offset"):
+    """Track axis off the deck; two stiffness or no mass inputs: one error naming them, each
+    problem at its full field path."""
+    with pytest.raises(rv.ModelError, match=r"bridge\.track_offset: 4 m puts the track axis "
+                                            r"off the deck; it must lie in \(-4 m, 4 m\)"):
         rv.Scenario.validate_input({"bridge": {"type": "levy_plate", "span": 30, "width": 8,
                                    "thickness": 0.8, "youngs_modulus": 3e10, "density": 2500,
                                    "track_offset": 4.0, "modes": 3},
@@ -163,9 +165,9 @@ def test_invalid_plates_are_refused():
                   density=2500, modes=3)  # fmt: skip
     with pytest.raises(ValueError, match="exactly one of density"):
         LevyPlate(span=30, width=8, flexural_rigidity=1e9, modes=3)
-    with pytest.raises(ValueError, match="give at most 500"):
+    with pytest.raises(ValueError, match="modes: 900 is more .* give at most 500"):
         _plate(modes=900)
-    with pytest.raises(ValueError, match="d_1"):
+    with pytest.raises(ValueError, match=r"orthotropic\.d_1: 4e\+08 N\*m must satisfy"):
         _plate(youngs_modulus=None, orthotropic={"d_x": 1e9, "d_y": 1e8, "d_1": 4e8, "d_xy": 1e8})
 
 

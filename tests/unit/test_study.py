@@ -81,7 +81,7 @@ def test_bad_studies_name_every_problem():
     for part in ("power of 2", "seed: required", "levels are for the grid",
                  "not a scalar factor", "no field 'bridge.spam'"):  # fmt: skip
         assert part in text, part
-    with pytest.raises(rv.ModelError, match="high = 1 must exceed low = 2"):
+    with pytest.raises(rv.ModelError, match="high: 1 must exceed low = 2"):
         FactorDesign(design="monte_carlo", samples=2, seed=1,
                      factors={"a": {"type": "uniform", "low": 2, "high": 1}})  # fmt: skip
     for bad in ("1/1/1", "2/2", "a/3", "-1/2"):

@@ -48,8 +48,9 @@ class OrthotropicRigidities(Model):
     @model_validator(mode="after")
     def _positive_definite(self) -> OrthotropicRigidities:
         if self.d_1**2 >= self.d_x * self.d_y:
-            raise ValueError(f"d_1 = {self.d_1:.6g} N*m must satisfy d_1² < d_x d_y "
-                             f"= {self.d_x * self.d_y:.6g} (N m)² for a stable plate")  # fmt: skip
+            raise FieldProblems([("d_1", f"{self.d_1:.6g} N*m must satisfy d_1² < d_x d_y "
+                                  f"= {self.d_x * self.d_y:.6g} (N m)² for a stable "
+                                  "plate")])  # fmt: skip
         return self
 
 
@@ -168,17 +169,20 @@ class LevyPlate(PlateDeck):
     def _valid(self) -> LevyPlate:
         check_truncation(self.modes, self.cutoff_frequency)
         if self.modes is not None and self.modes > MAX_PLATE_MODES:
-            raise ValueError(f"modes = {self.modes} is more than a plate deck solves in "
-                             f"reasonable time; give at most {MAX_PLATE_MODES}")  # fmt: skip
+            raise FieldProblems([("modes", f"{self.modes} is more than a plate deck solves "
+                                  f"in reasonable time; give at most "
+                                  f"{MAX_PLATE_MODES}")])  # fmt: skip
         if abs(self.track_offset) >= self.width / 2:
-            raise ValueError(f"track_offset = {self.track_offset:.6g} m puts the track axis "
-                             f"off the deck; it must lie in (-{self.width / 2:.6g} m, "
-                             f"{self.width / 2:.6g} m)")  # fmt: skip
+            half = self.width / 2
+            raise FieldProblems([("track_offset", f"{self.track_offset:.6g} m puts the track "
+                                  f"axis off the deck; it must lie in (-{half:.6g} m, "
+                                  f"{half:.6g} m)")])  # fmt: skip
         if self.cutoff_frequency is not None:
             first = float(self.rigidities().lower_bound(np.pi / self.span)) / (2 * np.pi)
             if self.cutoff_frequency < first:
-                raise ValueError(f"cutoff_frequency {self.cutoff_frequency:.6g} Hz is below "
-                                 f"the first natural frequency (>= {first:.6g} Hz)")  # fmt: skip
+                raise FieldProblems([("cutoff_frequency", f"{self.cutoff_frequency:.6g} Hz is "
+                                      f"below the first natural frequency (>= {first:.6g} "
+                                      "Hz)")])  # fmt: skip
         return self
 
     @property

@@ -16,6 +16,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from .._model import Model
+from ..errors import FieldProblems
 from ..units import quantity
 from ._common import SineModes, SpanLength, check_truncation, retained_wave_numbers
 from .modal import ModalBridge, SineShapes
@@ -45,10 +46,10 @@ class SimplySupportedBeam(Model):
     def _one_truncation_rule(self) -> SimplySupportedBeam:
         check_truncation(self.modes, self.cutoff_frequency)
         if self.cutoff_frequency is not None and self.cutoff_frequency < self.frequency(1):
-            raise ValueError(
-                f"cutoff_frequency {self.cutoff_frequency:.6g} Hz is below the first natural "
-                f"frequency {self.frequency(1):.6g} Hz; it must be at least that"
-            )
+            raise FieldProblems([("cutoff_frequency", (
+                f"{self.cutoff_frequency:.6g} Hz is below the first natural frequency "
+                f"{self.frequency(1):.6g} Hz; it must be at least that"
+            ))])  # fmt: skip
         return self
 
     def frequency(self, j: int | np.ndarray) -> np.ndarray:

@@ -87,7 +87,7 @@ class Uniform(Model):
     @model_validator(mode="after")
     def _ordered(self) -> Uniform:
         if _number(self.high, "high") <= _number(self.low, "low"):
-            raise ValueError(f"high = {self.high} must exceed low = {self.low}")
+            raise FieldProblems([("high", f"{self.high} must exceed low = {self.low}")])
         return self
 
     def ppf(self, u: np.ndarray) -> np.ndarray:

@@ -270,8 +270,8 @@ class Alignment(Model):
     def _consistent(self) -> Alignment:
         n = len(self.segments)
         if n == 0:
-            raise ValueError("segments: at least one segment is required, e.g. "
-                             "[{type: tangent, length: 100 m}]")  # fmt: skip
+            raise FieldProblems([("segments", "at least one segment is required, e.g. "
+                                  "[{type: tangent, length: 100 m}]")])  # fmt: skip
         problems = []
         for i, seg in enumerate(self.segments):
             if isinstance(seg, TransitionSegment):

@@ -29,6 +29,7 @@ from typing import Any, Literal
 from pydantic import Field, field_validator, model_validator
 
 from .._model import Model
+from ..errors import FieldProblems
 from ..units import format_value, quantity
 from .coupling import with_coupling_ends
 from .multibody import (
@@ -186,11 +187,11 @@ class _TwoBogieCar(_Car):
     @model_validator(mode="after")
     def _geometry(self) -> _TwoBogieCar:
         if self.wheelbase >= self.bogie_spacing:
-            raise ValueError(
-                f"wheelbase = {format_value(self.wheelbase, 'm')} must be smaller than "
+            raise FieldProblems([("wheelbase", (
+                f"{format_value(self.wheelbase, 'm')} must be smaller than "
                 f"bogie_spacing = {format_value(self.bogie_spacing, 'm')} "
                 "(the bogies would overlap)"
-            )
+            ))])  # fmt: skip
         return self
 
     # -- geometry ------------------------------------------------------------------------

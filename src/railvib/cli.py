@@ -10,7 +10,7 @@ import typer
 from rich.markup import escape
 
 from .cli_models import bridge_app, vehicle_app
-from .cli_output import _console, _fail, _first_run_status, _print_table, _show_warnings, _table
+from .cli_output import _console, _fail, _first_run_status, _print_table, _show_warnings
 
 # plain (click) help: the rich help formatter alone costs ~0.15 s of start-up (issue 11)
 app = typer.Typer(help="railvib: railway vehicle–track–bridge dynamics.", no_args_is_help=True,
@@ -77,12 +77,13 @@ def run(
     except Exception as error:  # noqa: BLE001 - no foreign exception reaches a user
         _fail(error)
     table = run_table(ds)
-    shown = _table(f"{model.name}: summary", ["quantity", "location", "value", "unit"],
-                   numbers=("value",))  # fmt: skip
-    for row in table.itertuples(index=False):
-        shown.add_row(escape(row.quantity), escape(row.location), f"{row.value:.5g}",
-                      escape(row.unit))  # fmt: skip
-    console.print(shown)
+    rows, previous = [], None
+    for row in table.itertuples(index=False):  # a quantity repeated on the next row: once
+        shown = "" if row.quantity == previous else escape(row.quantity)
+        rows.append([shown, escape(row.location), f"{row.value:.5g}", escape(row.unit)])
+        previous = row.quantity
+    _print_table(console, f"{model.name}: summary", ["quantity", "location", "value", "unit"],
+                 rows, numbers=("value",))  # fmt: skip
     try:
         write_table(table, out / "summary.csv")
         plots = save_standard_plots(ds, out)

@@ -26,17 +26,30 @@ def _console(stderr: bool = False):
     return Console(stderr=stderr, emoji=False, width=width)
 
 
-def _table(title: str, columns: list[str], numbers: tuple[str, ...] = ()):
+def _table(title: str, columns: list[str], numbers: tuple[str, ...] = (),
+           widths: list[int] | None = None):  # fmt: skip
     """A table that fits the console: numbers (right-aligned) are never broken, long text
-    wraps and folds instead of being cut to "criti…"."""
+    wraps and folds instead of being cut to "criti…"; ``widths`` fixes the columns' widths
+    (:func:`_fitted_widths`)."""
     from rich.table import Table
 
-    table = Table(title=escape(title), show_edge=False)
-    for column in columns:
+    table = Table(title=escape(title), show_edge=False, pad_edge=False)
+    for i, column in enumerate(columns):
         number = column in numbers
         table.add_column(escape(column), justify="right" if number else "left",
-                         no_wrap=number, overflow="fold")  # fmt: skip
+                         no_wrap=number, overflow="fold",
+                         width=None if widths is None else widths[i])  # fmt: skip
     return table
+
+
+def _fitted_widths(shortest: list[int], longest: list[int], available: int) -> list[int]:
+    """Column widths within ``available`` characters of text: each column's longest cell,
+    the widest column narrowed first, none below ``shortest`` (its longest word)."""
+    widths = list(longest)
+    while sum(widths) > available:
+        slack = [w if w > s else -1 for w, s in zip(widths, shortest, strict=True)]
+        widths[slack.index(max(slack))] -= 1
+    return widths
 
 
 def _print_table(
@@ -47,15 +60,16 @@ def _print_table(
     without cutting words, as a two-column table (column, value) per row."""
     from rich.text import Text
 
-    def longest_word(cell: str) -> int:
-        return max((len(word) for word in Text.from_markup(cell).plain.split()), default=0)
+    def words(cell: str) -> list[str]:
+        return Text.from_markup(cell).plain.split() or [""]
 
-    # every column at least as wide as its longest word (header or cell), plus its padding of
-    # one space either side and the rule between columns: no word is folded
-    needed = sum(max(longest_word(cell) for cell in (escape(column), *(r[i] for r in rows)))
-                 for i, column in enumerate(columns)) + 3 * len(columns) - 1  # fmt: skip
-    if needed <= console.width:
-        table = _table(title, columns, numbers)
+    cells = [(escape(column), *(r[i] for r in rows)) for i, column in enumerate(columns)]
+    shortest = [max(len(w) for cell in column for w in words(cell)) for column in cells]
+    longest = [max(Text.from_markup(cell).cell_len for cell in column) for column in cells]
+    # the rule between columns and a space either side of it (the edges are not padded)
+    available = console.width - 3 * (len(columns) - 1)
+    if sum(shortest) <= available:  # every column as wide as its longest word: none folded
+        table = _table(title, columns, numbers, _fitted_widths(shortest, longest, available))
         for row in rows:
             table.add_row(*row)
         console.print(table)

@@ -403,3 +403,27 @@ def test_sweep_max_memory_sets_the_solver_field(tmp_path, monkeypatch):
     result = invoke("sweep", str(path), "--max-memory", "3 GB", "--out", str(tmp_path / "o"))
     assert result.exit_code == 2 and "stop here" in plain(result.output)
     assert seen[0].solver.max_memory == pytest.approx(3e9)
+
+
+def test_run_summary_of_a_multibody_car_reads_at_80_columns(tmp_path):
+    """Long DOF names (vehicle[0].wheelset[3].bounce) are never folded mid-name: the quantity
+    column wraps at spaces instead, and a quantity repeated on consecutive rows is shown once."""
+    result = CliRunner().invoke(app, ["run", "examples/pitch_plane_car.yaml", "--out",
+                                      str(tmp_path / "o")], env={"COLUMNS": "80"})  # fmt: skip
+    assert result.exit_code == 0, result.output
+    text = ANSI.sub("", result.output)
+    lines = text.splitlines()
+    assert max(len(line) for line in lines) <= 80
+    dofs = [f"vehicle[0].wheelset[{i}].bounce" for i in range(4)] + ["vehicle[0].body.pitch"]
+    for dof in dofs:
+        assert sum(dof in line for line in lines) == 1, dof
+    assert text.count("max vehicle acceleration") == 1
+
+
+def test_fitted_widths_narrow_the_widest_column_first_down_to_its_longest_word():
+    from railvib.cli_output import _fitted_widths
+
+    assert _fitted_widths([5, 3, 4], [20, 10, 4], 40) == [20, 10, 4]  # fits as it is
+    assert _fitted_widths([5, 3, 4], [20, 10, 4], 30) == [16, 10, 4]
+    assert _fitted_widths([5, 3, 4], [20, 10, 4], 20) == [8, 8, 4]  # then both in turn
+    assert _fitted_widths([5, 3, 4], [20, 10, 4], 12) == [5, 3, 4]  # every longest word

@@ -7,7 +7,8 @@ Channels (z up; a downward deflection is a negative ``bridge_displacement``):
   same positions on the same modal model (the denominator of the dynamic amplification factor)
 * ``vehicle_displacement``, ``vehicle_velocity``, ``vehicle_acceleration`` (time, vehicle_dof)
 * ``contact_force`` (time, wheel), compression positive; ``wheel_position`` (time, wheel), m;
-  ``wheel_irregularity`` (time, wheel), m: the rail profile r(x) under each wheel, z up;
+  ``wheel_irregularity`` (time, wheel), m: the rail profile r(x) under each wheel, z up (with
+  a flexible-track window, its ground lowered by the wheel's sinking: docs/theory/track.md);
   ``contact_loss`` (time, wheel), bool: the contact force is ≤ 0 — with Hertz contact the wheel
   has left the rail, with rigid or linear contact it would have (attr ``contact_loss_steps``)
 * ``bridge_twist`` (time, station), rad, and ``bridge_radial_displacement`` (time, station), m

@@ -1,6 +1,7 @@
 """The flexible-track window (``track.flexible_length`` ℓ, docs/theory/track.md §"Flexible
 track window"): the track modelled over [−ℓ, L + ℓ] around the deck, the rails pinned at its
-ends and the supports stiffened on a ramp over its outer half, wheels outside on rigid ground.
+ends and the supports stiffened on a ramp over its outer half, wheels outside on rigid ground
+lowered by their static sinking.
 
 Case: one pitch-plane car (Manchester benchmark vehicle, 4 wheels, the last 21.56 m behind the
 first) at 60 m/s with Hertz contact over a 15 m simply supported deck (EI = 3e10 N m², 10 t/m,
@@ -20,11 +21,14 @@ covers every wheel position with a 10 m margin: [−33.9 m, 53.1 m] with a 2 m a
   ======  ============  ============  ===========
   ℓ       displacement  acceleration  force, deck
   ======  ============  ============  ===========
-  10.5 m  7.9e-5        4.5e-2        6.5e-3
-  20 m    8.6e-4        2.9e-2        3.3e-3
-  40 m    1.2e-4        4.7e-3        9.5e-4
-  60 m    6.4e-5        2.8e-3        6.2e-4
+  10.5 m  6.1e-6        3.6e-2        8.0e-3
+  20 m    1.9e-4        2.8e-2        2.7e-3
+  40 m    2.6e-5        4.3e-3        7.4e-4
+  60 m    9.2e-6        2.8e-3        2.5e-4
   ======  ============  ============  ===========
+
+  (With the ground beyond the window at r instead of lowered by each wheel's sinking: 7.9e-5,
+  4.5e-2, 6.5e-3; 8.6e-4, 2.9e-2, 3.3e-3; 1.2e-4, 4.7e-3, 9.5e-4; 6.4e-5, 2.8e-3, 6.2e-4.)
 
   Tolerances at 60 m: acceleration 1e-2, force 2e-3 (~3.5× measured), and each below a fifth
   of its value at 10.5 m; the force error decreasing with ℓ; the displacement peak, within
@@ -35,6 +39,9 @@ covers every wheel position with a 10 m margin: [−33.9 m, 53.1 m] with a 2 m a
   places in the reference (2.5 %: sleeper passing, the start); bound: 4 % and 3× the
   reference's. (Pinned ends without the ramp: −27 % within 0.3 m of the end and ~10 % for
   10 m after; free ends: +110 %: measured while designing, docs/theory/track.md.)
+* The level: the ground beyond the window lies at each wheel's static sinking w_s (the
+  structure's own modal statics), so a car enters level and its body crosses the deck as on
+  the full track (tests below, with what they measured).
 * The energy balance closes (Hertz: Newton iterations, 1e-8 of the energy scale; measured
   3.6e-12 with the window, 3.9e-12 without).
 * The static sinking on the ramp follows the smoothstep s(ξ) (Winkler: 3e-3; sleepers: 3e-2).
@@ -43,6 +50,8 @@ covers every wheel position with a 10 m margin: [−33.9 m, 53.1 m] with a 2 m a
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
@@ -165,6 +174,71 @@ def test_static_sinking_on_the_ramp_follows_the_smoothstep(model, tolerance):
     sinking = np.array([physical.static_rail_displacement(p, p, 1.0)[0] for p in x])
     nominal = physical.static_rail_displacement(0.0, 0.0, 1.0)[0]
     np.testing.assert_allclose(sinking / nominal, xi**2 * (3 - 2 * xi), atol=tolerance)
+
+
+def test_the_ground_beyond_the_window_lies_at_each_wheels_sinking():
+    """w_s of each wheel is the retained modes' static rail deflection under it on the nominal
+    track, the train's other wheels at their distances: against the structure's own modal
+    statics (``static_rail_displacement(modal=True)``, load by load) with wheel w at ℓ/4
+    before the deck, averaged over one sleeper bay, to 1e-12. The wheels read r − w_s (1 − S):
+    −w_s beyond the window ends, 0 on the nominal track, −w_s (1 − s(ξ)) on a ramp; the slope
+    and curvature they read are the profile's own (central differences, 1e-6 of w_s/m, /m²)."""
+    ell = 20.0
+    system = rv.assemble(scenario(APPROACH, flexible_length=ell))
+    structure, sinking = system.track, system.wheel_window_sinking
+    loads, distance = system.wheel_static_load, system.wheel_distance
+    expected = np.zeros(distance.size)
+    for offset in np.arange(8) * 0.6 / 8:
+        for w in range(distance.size):
+            x = -0.25 * ell + offset - (distance - distance[w])
+            expected[w] -= sum(structure.static_rail_displacement(x[w], xv, p, modal=True)[0]
+                               for xv, p in zip(x, loads, strict=True))  # fmt: skip
+    np.testing.assert_allclose(sinking, expected / 8, rtol=1e-12)
+    assert 3e-4 < sinking.min()  # 0.33 mm with the modes to 150 Hz (0.58 mm physical)
+    xi = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
+    x = np.concatenate([[-ell - 5.0], -ell + 0.5 * ell * xi, [-0.25 * ell, SPAN + ell + 5.0]])
+    r, slope, curvature = system.rail_profile_values(np.repeat(x[:, None], 4, axis=1))
+    s = xi**2 * (3 - 2 * xi)
+    expected = -sinking * np.concatenate([[1.0], 1 - s, [0.0, 1.0]])[:, None]
+    np.testing.assert_allclose(r, expected, atol=1e-15)
+    h = 1e-3
+    ramp = np.repeat((-ell + 0.5 * ell * np.array([0.1, 0.4, 0.8]))[:, None], 4, axis=1)
+    up, down, mid = (system.rail_profile_values(ramp + d) for d in (h, -h, 0.0))
+    np.testing.assert_allclose(mid[1], (up[0] - down[0]) / (2 * h), atol=1e-6 * sinking[0])
+    np.testing.assert_allclose(mid[2], (up[0] - 2 * mid[0] + down[0]) / h**2,
+                               atol=1e-6 * sinking[0])  # fmt: skip
+
+
+def test_a_car_enters_the_window_level(long_approach):
+    """Lowering the ground keeps each wheelset's static level: on rigid ground at the start
+    and on the nominal track before the deck they agree within 3 % of w_s (measured 1.3–1.6 %:
+    the track's own deflection at 60 m/s; 101–102 % with the ground at r). The car body, no
+    longer dropped by w_s on entry, then crosses the deck as on the full track: its bounce
+    acceleration peak with the first wheel on the deck within 3e-2 of the reference at
+    ℓ = 40 m (measured 1.4e-2; 1.4e-1 with the ground at r), and before the deck at most 0.6×
+    what it is with the ground at r (measured 2.0e-3 against 5.9e-3 m/s²; on the full track
+    3.3e-4: what is left is the ramp's dynamics and the 1.5 % level difference).
+    The counterfactual system (ground at r) is the assembled one with no sinking."""
+    ell = 40.0
+    system = rv.assemble(scenario(APPROACH, flexible_length=ell))
+    level = rv.record(rv.integrate(system))
+    at_r = rv.record(rv.integrate(dataclasses.replace(system,
+                                                      wheel_window_sinking=np.zeros(0))))
+    x = level.wheel_position.values
+    wheelsets = [f"vehicle[0].wheelset[{i}].bounce" for i in range(4)]
+    z = level.vehicle_displacement.sel(vehicle_dof=wheelsets).values
+    inner = (x > -0.5 * ell + 1.0) & (x < -1.0)
+    for i, w_s in enumerate(system.wheel_window_sinking):
+        assert abs(z[inner[:, i], i].mean() - z[0, i]) < 3e-2 * w_s, i
+
+    def body(ds, where):
+        return np.abs(ds.vehicle_acceleration.sel(vehicle_dof="vehicle[0].body.bounce")
+                      .values[where]).max()  # fmt: skip
+
+    on_deck, before = x[:, 0] >= 0.0, x[:, 0] < 0.0
+    reference = body(long_approach, long_approach.wheel_position.values[:, 0] >= 0.0)
+    assert abs(body(level, on_deck) / reference - 1) < 3e-2
+    assert body(level, before) < 0.6 * body(at_r, before)
 
 
 def test_the_energy_balance_closes_with_the_window():

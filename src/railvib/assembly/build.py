@@ -36,6 +36,7 @@ from .dofmap import DofMap
 from .system import CONTACT, FORCE, RIGID, CoupledSystem, run_interval
 from .tables import CurveTables, law_tables, rail_tables
 from .track import track_structure
+from .window import window_sinking
 
 
 # -- assembly ---------------------------------------------------------------------------------
@@ -342,5 +343,10 @@ def system_at_speed(
         alignment=scenario.alignment,
         irregularity=scenario.irregularity,
         provenance=ScenarioProvenance(scenario),
+        wheel_window_sinking=(
+            window_sinking(structure, distance, parts.tables["wheel_lateral"], static_loads)
+            if isinstance(structure, TrackStructure) and structure.layout.ramps
+            else np.zeros(0)
+        ),
         **parts.tables,
     )

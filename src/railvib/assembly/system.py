@@ -120,6 +120,9 @@ class CoupledSystem:
     traction: Any = None  # TractionSpec: F(t) on the head vehicle
     traction_row: np.ndarray | None = None  # (n_v,) where it acts
     provenance: Mapping[str, object] = field(default_factory=dict)
+    # m per wheel: static sinking on a window's nominal track (railvib.assembly.window); the
+    # ground beyond the window and its ramps is lowered by it times (1 − S(x)). Empty: none
+    wheel_window_sinking: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     # -- layout -------------------------------------------------------------------------
     @property
@@ -195,7 +198,8 @@ class CoupledSystem:
 
     def rail_profile_values(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """r, r', r'' under each wheel at positions ``x`` (last axis: wheels); each wheel reads
-        the rail of ``rail_profiles`` (track axis, left, right) given by ``wheel_rail``."""
+        the rail of ``rail_profiles`` (track axis, left, right) given by ``wheel_rail``, with
+        a flexible-track window's ground lowered by ``wheel_window_sinking`` (1 − S(x))."""
         out = [np.zeros(x.shape) for _ in range(3)]
         for index, profile in enumerate(self.rail_profiles):
             on = self.wheel_rail == index
@@ -203,6 +207,12 @@ class CoupledSystem:
                 xs = x[..., on]
                 for values, method in zip(out, ("at", "slope_at", "curvature_at"), strict=True):
                     values[..., on] = getattr(profile, method)(xs)
+        if self.wheel_window_sinking.size:  # the ground beyond a window, lowered by w_s (1 − S)
+            fraction, slope, curvature = self.track.layout.nominal_fraction(x)
+            sinking = self.wheel_window_sinking
+            out[0] -= sinking * (1.0 - fraction)
+            out[1] += sinking * slope
+            out[2] += sinking * curvature
         return out[0], out[1], out[2]
 
     def rail_lateral_values(self, x: np.ndarray) -> np.ndarray:

@@ -71,14 +71,24 @@ class TrackLayout:
     @staticmethod
     def support_factor_on(ramps: tuple[tuple[float, float], ...], x) -> np.ndarray:
         """:meth:`support_factor` of a layout with these ``ramps``."""
-        x = np.asarray(x, dtype=float)
-        factor = np.ones(x.shape)
-        for end, nominal in ramps:
-            xi = np.clip((x - end) / (nominal - end), 0.0, 1.0)
-            s = xi * xi * (3.0 - 2.0 * xi)
+        factor = np.ones(np.shape(x))
+        for s, _, _ in _smoothsteps(ramps, x):
             with np.errstate(divide="ignore"):
                 factor *= np.minimum(s ** (-4.0 / 3.0), RAMP_STIFFENING)
         return factor
+
+    def nominal_fraction(self, x) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """S(x) = Π s over the :attr:`ramps` and its first two x-derivatives: the fraction of
+        its nominal static sinking a wheel at ``x`` (m) has, 1 on the nominal track, 0 at and
+        beyond the window ends, the smoothstep s = 3ξ² − 2ξ³ on a ramp (the wheel sinking
+        :meth:`support_factor` gives). The window's rigid ground and ramps are lowered by
+        (1 − S) times each wheel's sinking (docs/theory/track.md, "Flexible track window")."""
+        fraction, slope, curvature = np.ones(np.shape(x)), np.zeros(np.shape(x)), np.zeros(
+            np.shape(x))  # fmt: skip
+        for s, ds, dds in _smoothsteps(self.ramps, x):  # the product rule, factor by factor
+            fraction, slope, curvature = (fraction * s, slope * s + fraction * ds,
+                                          curvature * s + 2 * slope * ds + fraction * dds)
+        return fraction, slope, curvature
 
     @property
     def factor(self) -> float:
@@ -88,6 +98,18 @@ class TrackLayout:
     def lateral(self, line: int) -> float:
         """y of rail ``line`` (m, +left): ±spacing/2, or 0 for the lumped single line."""
         return 0.0 if self.lines == 1 else (0.5 if line == 0 else -0.5) * self.rail_spacing
+
+
+def _smoothsteps(ramps: tuple[tuple[float, float], ...], x):
+    """Per ramp (end, nominal): s(ξ) = 3ξ² − 2ξ³ with ξ = (x − end)/(nominal − end) clipped to
+    [0, 1], and its first two x-derivatives (zero off the ramp)."""
+    x = np.asarray(x, dtype=float)
+    for end, nominal in ramps:
+        rate = 1.0 / (nominal - end)
+        xi = np.clip((x - end) * rate, 0.0, 1.0)
+        on = (xi > 0.0) & (xi < 1.0)
+        yield (xi * xi * (3.0 - 2.0 * xi), np.where(on, 6.0 * xi * (1.0 - xi) * rate, 0.0),
+               np.where(on, (6.0 - 12.0 * xi) * rate**2, 0.0))  # fmt: skip
 
 
 @dataclass(frozen=True)

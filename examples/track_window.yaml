@@ -2,7 +2,8 @@
 # track crossing a 15 m simply supported deck. The track is modelled 25 m before the deck and
 # 25 m after it, with the rails pinned at those ends (required) and the supports stiffened on a
 # ramp over the outer 12.5 m so that a wheel enters smoothly; beyond the window the wheels ride
-# on rigid ground (docs/theory/track.md, "Flexible track window"). The car starts 30 m before
+# on rigid ground, lowered by each wheel's static sinking on the track so that the car enters
+# level (docs/theory/track.md, "Flexible track window"). The car starts 30 m before
 # the deck, on rigid ground. For long trains this keeps the track model (and its modes) to the
 # window instead of every wheel position of the run.
 name: track-window

@@ -56,7 +56,8 @@ class _RailTrack(Model):
     flexible_length: quantity("m", gt=0) | None = Field(
         None,
         description="model the flexible track only this far before the deck and after it "
-        "(around x = 0 without a deck): wheels beyond ride on rigid ground and enter over "
+        "(around x = 0 without a deck): wheels beyond ride on rigid ground at their static "
+        "sinking on the track and enter over "
         "pinned rail ends (ends: pinned) and a ramp of stiffer supports over the outer half; "
         "at least 4π/β (β: the rail's decay wavenumber on the ground support). Default: the "
         "track under every wheel position of the run",

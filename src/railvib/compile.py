@@ -7,7 +7,7 @@ compiles them (25 s to 2 min) and later runs load them from numba's on-disk cach
 
 from __future__ import annotations
 
-COMPILING = "compiling the time-stepping kernels (first run only, ~30 s)…"
+COMPILING = "compiling the time-stepping kernels (first run only, 30 s to 2 min)…"
 LOADING = "checking the compiled kernels in numba's cache…"
 
 

@@ -83,7 +83,7 @@ def run(
         rows.append([shown, escape(row.location), f"{row.value:.5g}", escape(row.unit)])
         previous = row.quantity
     _print_table(console, f"{model.name}: summary", ["quantity", "location", "value", "unit"],
-                 rows, numbers=("value",))  # fmt: skip
+                 rows, numbers=("value",), fold=True)  # fmt: skip
     try:
         write_table(table, out / "summary.csv")
         plots = save_standard_plots(ds, out)

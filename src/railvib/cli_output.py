@@ -54,10 +54,11 @@ def _fitted_widths(shortest: list[int], longest: list[int], available: int) -> l
 
 def _print_table(
     console, title: str, columns: list[str], rows: list[list[str]],
-    numbers: tuple[str, ...] = (),
+    numbers: tuple[str, ...] = (), fold: bool = False,
 ) -> None:  # fmt: skip
     """Print ``rows`` (markup-safe text) as one table, or, where it cannot fit the console
-    without cutting words, as a two-column table (column, value) per row."""
+    without cutting words, as a two-column table (column, value) per row; with ``fold`` (a
+    long table of short rows) as one table whose long words fold instead."""
     from rich.text import Text
 
     def words(cell: str) -> list[str]:
@@ -70,6 +71,12 @@ def _print_table(
     available = console.width - 3 * (len(columns) - 1)
     if sum(shortest) <= available:  # every column as wide as its longest word: none folded
         table = _table(title, columns, numbers, _fitted_widths(shortest, longest, available))
+        for row in rows:
+            table.add_row(*row)
+        console.print(table)
+        return
+    if fold:
+        table = _table(title, columns, numbers)
         for row in rows:
             table.add_row(*row)
         console.print(table)

@@ -427,3 +427,14 @@ def test_fitted_widths_narrow_the_widest_column_first_down_to_its_longest_word()
     assert _fitted_widths([5, 3, 4], [20, 10, 4], 30) == [16, 10, 4]
     assert _fitted_widths([5, 3, 4], [20, 10, 4], 20) == [8, 8, 4]  # then both in turn
     assert _fitted_widths([5, 3, 4], [20, 10, 4], 12) == [5, 3, 4]  # every longest word
+
+
+def test_run_summary_stays_one_table_on_a_narrow_console(tmp_path):
+    """Where the columns cannot fit whole words (50 columns), the summary folds them inside
+    one table rather than printing a table per row."""
+    result = CliRunner().invoke(app, ["run", "examples/pitch_plane_car.yaml", "--out",
+                                      str(tmp_path / "o")], env={"COLUMNS": "50"})  # fmt: skip
+    assert result.exit_code == 0, result.output
+    text = ANSI.sub("", result.output)
+    assert text.count(": summary") == 1  # the title once: no table per row
+    assert max(len(line) for line in text.splitlines()) <= 50

@@ -8,6 +8,8 @@ raises on purpose with one ``except``.
 
 from __future__ import annotations
 
+from functools import partial
+
 
 class RailvibError(Exception):
     """Base class of all errors raised on purpose by railvib."""
@@ -23,6 +25,10 @@ class ModelError(RailvibError, ValueError):
         lines = "\n".join(f"  - {p}" for p in self.problems)
         super().__init__(f"{title}:\n{lines}")
 
+    def __reduce__(self):
+        """Rebuilt from its problems and title (a process pool or Dask worker sends it back)."""
+        return partial(type(self), title=self.title), (self.problems,)
+
 
 class FieldProblems(ModelError):
     """What a model's own validator finds wrong, each problem as ``(path, text)``: ``path``
@@ -33,16 +39,25 @@ class FieldProblems(ModelError):
         self.fields = list(problems)
         super().__init__([f"{path}: {text}" if path else text for path, text in self.fields])
 
+    def __reduce__(self):
+        return type(self), (self.fields,)
+
 
 class NumericalError(RailvibError, RuntimeError):
     """Numerical failure during time integration (non-finite state, divergence)."""
 
     def __init__(self, message: str, *, time: float, step: int, dof: str | None = None) -> None:
+        self.message = message
         self.time = time
         self.step = step
         self.dof = dof
         where = f"at t = {time:.6g} s (step {step}" + (f", DOF {dof})" if dof else ")")
         super().__init__(f"{message} {where}")
+
+    def __reduce__(self):
+        """Rebuilt with its time, step and DOF (a process pool or Dask worker sends it back:
+        without this the pool cannot unpickle it and breaks)."""
+        return partial(type(self), time=self.time, step=self.step, dof=self.dof), (self.message,)
 
 
 class RailvibWarning(UserWarning):

@@ -69,14 +69,10 @@ def _print_table(
     longest = [max(Text.from_markup(cell).cell_len for cell in column) for column in cells]
     # the rule between columns and a space either side of it (the edges are not padded)
     available = console.width - 3 * (len(columns) - 1)
-    if sum(shortest) <= available:  # every column as wide as its longest word: none folded
-        table = _table(title, columns, numbers, _fitted_widths(shortest, longest, available))
-        for row in rows:
-            table.add_row(*row)
-        console.print(table)
-        return
-    if fold:
-        table = _table(title, columns, numbers)
+    fits = sum(shortest) <= available  # every column as wide as its longest word: none folded
+    if fits or fold:
+        widths = _fitted_widths(shortest, longest, available) if fits else None
+        table = _table(title, columns, numbers, widths)
         for row in rows:
             table.add_row(*row)
         console.print(table)

@@ -345,8 +345,7 @@ def system_at_speed(
         provenance=ScenarioProvenance(scenario),
         wheel_window_sinking=(
             window_sinking(structure, distance, parts.tables["wheel_lateral"], static_loads)
-            if isinstance(structure, TrackStructure) and structure.layout.ramps
-            else np.zeros(0)
+            if isinstance(structure, TrackStructure) else np.zeros(0)
         ),
         **parts.tables,
     )

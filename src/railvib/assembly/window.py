@@ -31,10 +31,10 @@ def window_sinking(structure: TrackStructure, distance: np.ndarray, lateral: np.
     point x_ref and the train's other wheels at their distances from it, averaged over one
     support bay. x_ref is midway between the first ramp's nominal end and the deck's end on
     that side (the window's centre without a deck): ℓ/4 from both. On a continuous (Winkler)
-    support the point alone. Zeros without ramps."""
+    support the point alone. Empty without ramps (no window: nothing to lower)."""
     layout = structure.layout
     if not layout.ramps:
-        return np.zeros(distance.size)
+        return np.zeros(0)
     end, nominal = layout.ramps[0]
     length = 0.0 if layout.deck is None else layout.deck.length
     edge = 0.0 if nominal > end else length
@@ -45,15 +45,15 @@ def window_sinking(structure: TrackStructure, distance: np.ndarray, lateral: np.
     bridge = structure.bridge
     n_wheels, n_modes = distance.size, bridge.circular_frequencies.size
     sinking = np.zeros(n_wheels)
-    rows = max(1, CHUNK_BYTES // (24 * n_wheels * max(n_modes, 1)))  # φ, φ', φ'' of a chunk
+    rows = max(1, CHUNK_BYTES // (8 * n_wheels * max(n_modes, 1)))  # φ of a chunk of rows
     for first in range(0, n_wheels, rows):
         own = np.arange(first, min(first + rows, n_wheels))
         # row w: every wheel v at x_ref − (d_v − d_w), i.e. wheel w at x_ref
         relative = x_ref - (distance[None, :] - distance[own, None])
         ys = np.broadcast_to(lateral, relative.shape).ravel()
         for offset in offsets:
-            phi = bridge.shapes((relative + offset).ravel(), ys)[0].reshape(own.size, n_wheels,
-                                                                            n_modes)  # fmt: skip
+            phi = bridge.displacement_shapes((relative + offset).ravel(), ys).reshape(
+                own.size, n_wheels, n_modes)  # fmt: skip
             q = -np.einsum("wvj,v->wj", phi, static_loads) / bridge.circular_frequencies**2
             sinking[own] -= np.einsum("wj,wj->w", phi[np.arange(own.size), own], q)
     return sinking / offsets.size
